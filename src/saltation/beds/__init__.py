@@ -1,0 +1,22 @@
+"""The bed models of MODEL.md §6, one module each, behind one interface: ``build(params, rng) -> Bed``.
+
+A fourth model is one new module with a ``build`` function and one line in ``BED_BUILDERS``: a bed
+either stores its grains (the engine then finds contacts against them) or is a collision level with
+virtual grains placed at each contact (the temporarily-set model).
+"""
+
+from . import irregular, regular, temporarily_set
+from .bed import Bed, STORED_GRAINS, VIRTUAL_LEVEL
+
+BED_BUILDERS = {
+    "temporarily_set": temporarily_set.build,
+    "regular": regular.build,
+    "irregular": irregular.build,
+}
+
+
+def build_bed(params, rng) -> Bed:
+    return BED_BUILDERS[params.bed_model](params, rng)
+
+
+__all__ = ["Bed", "BED_BUILDERS", "STORED_GRAINS", "VIRTUAL_LEVEL", "build_bed"]

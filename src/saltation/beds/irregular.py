@@ -1,0 +1,74 @@
+"""(iii) Irregular ("random") bed, eqs. (1)–(3) of the paper, set before the run (MODEL.md §6).
+
+The first grain sits on the mean bed (y = 0). Each next grain touches the previous one from
+downstream, |b_i − b_{i−1}| = d (eq. 2), with the line of centres inclined less than the repose
+angle θ_b (eq. 3). **Reading** of the garbled eq. (1): the candidate height is drawn from N(0, σ_d),
+σ_d = d/3, about the mean bed and accepted only if the repose condition with grain i−1 holds.
+
+Seamless period: once the chain comes within two diameters of the first grain shifted by L, the
+last grain is placed where it touches both its predecessor and that shifted first grain, provided
+both links meet the repose condition; a chain that overshoots is drawn again.
+"""
+
+import math
+
+import numpy as np
+
+from .bed import Bed
+
+MAX_ATTEMPTS = 10_000
+
+
+def build(params, rng) -> Bed:
+    d = params.grain_diameter
+    x, y = draw_irregular_chain(rng, d, params.domain_length, params.bed_height_std_over_d * d,
+                                math.radians(params.repose_angle_deg))
+    return Bed.stored("irregular", d, params.domain_length, x, y)
+
+
+def draw_irregular_chain(rng, diameter, period, height_std, repose_angle):
+    max_rise = diameter * math.sin(repose_angle)
+    min_advance = diameter * math.cos(repose_angle)
+    for _ in range(MAX_ATTEMPTS):
+        xs, ys = [0.0], [0.0]
+        while True:
+            xp, yp = xs[-1], ys[-1]
+            gap_x, gap_y = period - xp, -yp
+            if math.hypot(gap_x, gap_y) <= 2 * diameter:
+                closing = _closing_grain(xp, yp, period, 0.0, diameter, max_rise, height_std)
+                if closing is not None:
+                    xs.append(closing[0])
+                    ys.append(closing[1])
+                    return np.array(xs), np.array(ys)
+            if gap_x < 2 * min_advance:  # the chain can no longer close on the period
+                break
+            while True:
+                candidate = rng.normal(0.0, height_std)
+                if abs(candidate - yp) < max_rise:
+                    break
+            xs.append(xp + math.sqrt(diameter ** 2 - (candidate - yp) ** 2))
+            ys.append(candidate)
+    raise RuntimeError("could not close the irregular bed on its period; check repose_angle_deg and bed_height_std_over_d")
+
+
+def _closing_grain(xp, yp, xq, yq, diameter, max_rise, height_std):
+    """The grain touching both P and Q (downstream of P, upstream of Q) with both links below the
+    repose angle; of the two circle intersections the more probable height under N(0, σ_d)."""
+    dx, dy = xq - xp, yq - yp
+    dist = math.hypot(dx, dy)
+    half = 0.5 * dist
+    if half > diameter or dist == 0:
+        return None
+    h = math.sqrt(diameter ** 2 - half ** 2)
+    mx, my = xp + 0.5 * dx, yp + 0.5 * dy
+    px, py = -dy / dist, dx / dist
+    best = None
+    for sign in (1.0, -1.0):
+        cx, cy = mx + sign * h * px, my + sign * h * py
+        if not (xp < cx < xq):
+            continue
+        if abs(cy - yp) >= max_rise or abs(yq - cy) >= max_rise:
+            continue
+        if best is None or abs(cy) < abs(best[1]):
+            best = (cx, cy)
+    return best

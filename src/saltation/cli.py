@@ -1,0 +1,159 @@
+"""Command line: ``saltation run`` (one simulation → one netCDF file), ``saltation compile``
+(warm numba's cache), ``saltation defaults`` (print every parameter as YAML)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+from .parameters import BED_MODELS, PARAMETER_DOCS, ParameterError, RunParameters
+
+EXIT_BAD_INPUT = 2
+
+SHORT_OPTIONS = {"bed_model": "--bed"}
+
+
+def _option(name: str) -> str:
+    return SHORT_OPTIONS.get(name, "--" + name.replace("_", "-"))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="saltation", description="Bedload saltation over three bed models "
+                                     "(Gotoh, Watanabe, Tsujimoto & Nakagawa). Units are SI unless marked "
+                                     "'d' (grain diameters) or 'u*' (friction velocities).")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run one simulation and write its netCDF file",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    run.add_argument("-o", "--output", required=True, help="netCDF file to write (atomically)")
+    run.add_argument("--config", help="YAML file of parameters (flat mapping, keys as in 'saltation defaults'); "
+                                      "options given on the command line override it")
+    run.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    defaults = RunParameters()
+    for f in dataclasses.fields(RunParameters):
+        if f.name == "labels":
+            continue
+        units, text = PARAMETER_DOCS[f.name]
+        default = getattr(defaults, f.name)
+        helptext = f"{text} [{units}]" if units else text
+        kwargs = dict(dest=f.name, default=None, help=helptext + f" (default: {default})")
+        if f.name == "bed_model":
+            kwargs["choices"] = BED_MODELS
+        elif isinstance(default, bool):
+            kwargs["type"] = str
+            kwargs["metavar"] = "{true,false}"
+        run.add_argument(_option(f.name), **{k: v for k, v in kwargs.items()})
+    run.set_defaults(handler=cmd_run)
+
+    comp = sub.add_parser("compile", help="compile the numba kernels into the on-disk cache (run once before many jobs)")
+    comp.set_defaults(handler=cmd_compile)
+
+    dflt = sub.add_parser("defaults", help="print every parameter with its default as YAML")
+    dflt.set_defaults(handler=cmd_defaults)
+    return parser
+
+
+def load_parameters(args) -> RunParameters:
+    values = {}
+    if args.config:
+        try:
+            loaded = yaml.safe_load(Path(args.config).read_text())
+        except (OSError, yaml.YAMLError) as err:
+            raise ParameterError("config", f"cannot read {args.config}: {err}") from None
+        if loaded is None:
+            loaded = {}
+        if not isinstance(loaded, dict):
+            raise ParameterError("config", f"{args.config} must hold a mapping of parameter names to values")
+        values.update(loaded)
+    for f in dataclasses.fields(RunParameters):
+        value = getattr(args, f.name, None)
+        if value is not None:
+            values[f.name] = value
+    return RunParameters.from_dict(values)
+
+
+class ProgressBar:
+    def __init__(self, enabled: bool):
+        self.enabled = enabled
+        self.bar = None
+        self.stage = None
+
+    def __call__(self, stage, sim_time, max_time, saltations, target):
+        if not self.enabled:
+            return
+        from tqdm import tqdm
+
+        if stage != self.stage:
+            self.close()
+            self.stage = stage
+            self.bar = tqdm(total=round(max_time, 3), desc=f"{stage:5s}", unit="s(sim)", file=sys.stderr,
+                            bar_format="{desc} {percentage:3.0f}%|{bar}| {n:.1f}/{total:.0f} s simulated [{elapsed}] {postfix}")
+        self.bar.n = round(min(sim_time, max_time), 3)
+        self.bar.set_postfix_str(f"{saltations}/{target} saltations")
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+
+def cmd_run(args) -> int:
+    from .output.netcdf import OutputPathError, check_writable, write_netcdf
+    from .simulation import run_simulation
+
+    params = load_parameters(args)
+    try:
+        check_writable(args.output)
+    except OutputPathError as err:
+        raise ParameterError("output", str(err)) from None
+    progress = ProgressBar(enabled=not args.quiet and sys.stderr.isatty())
+    started = time.perf_counter()
+    try:
+        ds = run_simulation(params, progress=progress)
+    finally:
+        progress.close()
+    write_netcdf(ds, args.output)
+    if not args.quiet:
+        d = params.grain_diameter
+        stage = "group" if params.group_stage else "pilot"
+        row = ds.sel(stage=stage)
+        print(f"{params.bed_model} bed, shields {params.shields:g}, seed {params.seed}: "
+              f"{int(row.saltations)} saltations ({stage} stage, {int(row.n_grains)} grains, "
+              f"{float(row.simulated_time):.1f} s simulated), micro-hops {float(row.micro_hop_fraction):.1%}")
+        print(f"  mean length {float(row.mean_saltation_length) / d:.2f} d, mean height "
+              f"{float(row.mean_saltation_height) / d:.3f} d; wall time {time.perf_counter() - started:.1f} s -> {args.output}")
+    return 0
+
+
+def cmd_compile(args) -> int:
+    from .warmup import compile_kernels
+
+    seconds = compile_kernels()
+    print(f"numba kernels compiled and cached in {seconds:.1f} s")
+    return 0
+
+
+def cmd_defaults(args) -> int:
+    values = RunParameters().to_dict()
+    values.pop("labels")
+    print(yaml.safe_dump(values, sort_keys=False), end="")
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.handler(args)
+    except ParameterError as err:
+        print(f"saltation: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

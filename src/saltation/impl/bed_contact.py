@@ -1,0 +1,133 @@
+"""Bed contacts located inside the step (MODEL.md §5, §6).
+
+A particle's step is taken as a straight path between its positions at the start and end of the
+step. For a stored bed, the first root of |p(s) − b| = d over the grains in reach is the contact;
+for the temporarily-set bed, it is the crossing of the collision level, against a virtual grain
+drawn at that instant. The particle is moved to the contact, E0 is applied, and it carries on
+along the new velocity for the rest of the step; further contacts in the same step (pockets) are
+resolved the same way.
+"""
+
+import math
+
+import numpy as np
+
+from ..beds.bed import STORED_GRAINS
+from ..physics.bed_restitution import contact_angle, rebound_velocity_eq6
+from .bed_geometry import NO_CONTACT, first_stored_contact
+from .hops import finish_hop, reentrain, start_hop
+from .jit import kernel
+from .layout import (C_BED_CONTACTS, C_CONTACT_EVENTS, C_DEP_CONTACTS, C_DEP_POCKET, C_DEP_SPEED, C_VIRTUAL,
+                     CONTACTS_SINCE_SALTATION, MAX_CONTACTS_PER_STEP, U, V, VG_PARTICLE, VG_T, VG_X, VG_Y, X, Y)
+
+MAX_VIRTUAL_DRAWS = 64
+
+
+@kernel
+def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duration, stage,
+                           lookup_x, lookup_y, first_grain_of_cell, consts,
+                           launch_u, launch_v, n_launch, hops, virtual, counters):
+    """Carry grain i along the path a→b (velocities ua→ub) over ``duration`` seconds from t0,
+    resolving every bed contact on the way; writes the final position and velocity to ``state``."""
+    stored = consts.bed_kind == STORED_GRAINS
+    d = consts.diameter
+    contacts = 0
+    exhausted = True
+    for _ in range(MAX_CONTACTS_PER_STEP):
+        # --- where along the path is the first contact? ---
+        nx = 0.0
+        ny = 0.0
+        if stored:
+            s, j = first_stored_contact(xa, ya, xb, yb, lookup_x, lookup_y, first_grain_of_cell, consts)
+            if s == NO_CONTACT:
+                exhausted = False
+                break
+            xc = xa + s * (xb - xa)
+            yc = ya + s * (yb - ya)
+            nx = xc - lookup_x[j]
+            ny = yc - lookup_y[j]
+            norm = math.sqrt(nx * nx + ny * ny)
+            nx /= norm
+            ny /= norm
+            uc = ua + s * (ub - ua)
+            vc = va + s * (vb - va)
+        else:
+            level = consts.collision_level
+            if not (yb < level and yb < ya):
+                exhausted = False
+                break
+            s = (ya - level) / (ya - yb)
+            if s < 0.0:
+                s = 0.0
+            xc = xa + s * (xb - xa)
+            yc = ya + s * (yb - ya)
+            uc = ua + s * (ub - ua)
+            vc = va + s * (vb - va)
+        tc = t0 + s * duration
+        remaining = (1.0 - s) * duration
+        if not stored:
+            # Virtual grain touching the particle, centre at offset ξ d (MODEL.md §6, Reading):
+            # redraw ξ until the particle approaches it.
+            found = False
+            if vc < 0.0:
+                for _draw in range(MAX_VIRTUAL_DRAWS):
+                    xi = np.random.random() - 0.5
+                    nx = -xi
+                    ny = math.sqrt(1.0 - xi * xi)
+                    if uc * nx + vc * ny < 0.0:
+                        found = True
+                        break
+            if found:
+                k = counters[C_VIRTUAL]
+                if k < virtual.shape[0]:
+                    virtual[k, VG_T] = tc
+                    gx = xc - nx * d
+                    virtual[k, VG_X] = gx - consts.period * math.floor(gx / consts.period)
+                    virtual[k, VG_Y] = yc - ny * d
+                    virtual[k, VG_PARTICLE] = i
+                    counters[C_VIRTUAL] = k + 1
+            else:
+                nx = 0.0
+                ny = 1.0
+        if uc * nx + vc * ny >= 0.0:
+            # Grazing: the path touches the grain but the velocity already leaves it. Slide on.
+            xa, ya = xc, yc
+            ua, va = uc, vc
+            ub, vb = uc, vc
+            xb = xc + uc * remaining
+            yb = yc + vc * remaining
+            t0 = tc
+            duration = remaining
+            continue
+        uo, vo = rebound_velocity_eq6(uc, vc, nx, ny, consts.bed_e, consts.bed_f)
+        alpha = contact_angle(nx, ny)
+        if contacts == 0:
+            finish_hop(state, i, xc, yc, tc, uc, vc, alpha, stage, consts, hops, counters)
+            counters[C_CONTACT_EVENTS] += 1
+        contacts += 1
+        counters[C_BED_CONTACTS] += 1
+        state[i, CONTACTS_SINCE_SALTATION] += 1.0
+        start_hop(state, i, xc, yc, tc, uo, vo, alpha, consts.period)
+        xa, ya = xc, yc
+        ua, va = uo, vo
+        ub, vb = uo, vo
+        xb = xc + uo * remaining
+        yb = yc + vo * remaining
+        t0 = tc
+        duration = remaining
+    state[i, X] = xb
+    state[i, Y] = yb
+    state[i, U] = ub
+    state[i, V] = vb
+    if contacts > 0:
+        # Trapping (MODEL.md §6): too slow after the contact, too long without a saltation, or
+        # caught in a pocket that keeps it bouncing within one step.
+        if ub * ub + vb * vb < consts.deposition_speed * consts.deposition_speed:
+            counters[C_DEP_SPEED] += 1
+            reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters)
+        elif state[i, CONTACTS_SINCE_SALTATION] >= consts.max_contacts_without_saltation:
+            counters[C_DEP_CONTACTS] += 1
+            reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters)
+        elif exhausted:
+            counters[C_DEP_POCKET] += 1
+            reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters)

@@ -1,0 +1,20 @@
+"""Fluid velocity from a tabulated profile U(y) on a uniform grid (linear interpolation).
+
+Every flow model (the clear-water log law, the mixed-flow profile of the coupling) hands the engine
+such a table, so the kernels never know which model made it. Outside the table U is held constant.
+"""
+
+from .jit import kernel
+
+
+@kernel
+def flow_velocity(y, y0, dy, table):
+    position = (y - y0) / dy
+    if position <= 0.0:
+        return table[0]
+    last = table.shape[0] - 1
+    if position >= last:
+        return table[last]
+    i = int(position)
+    w = position - i
+    return table[i] + w * (table[i + 1] - table[i])

@@ -1,0 +1,91 @@
+"""Hop bookkeeping (MODEL.md §6, §10): every flight between two bed contacts is recorded.
+
+A hop's height is the maximum centre height during the flight minus the centre height at take-off.
+The first flight of a grain (from its initial placement or a re-entrainment) did not start at a
+bed contact and is not recorded.
+"""
+
+import math
+
+import numpy as np
+
+from .bed_geometry import surface_height
+from .jit import kernel
+from .layout import (C_DEPOSITIONS, C_HOPS, CONTACTS_SINCE_SALTATION, H_ALPHA_LANDING, H_ALPHA_TAKEOFF,
+                     H_DURATION, H_HEIGHT, H_LANDING_T, H_LANDING_X, H_LANDING_Y, H_LENGTH, H_MAX_HEIGHT,
+                     H_PARTICLE, H_STAGE, H_TAKEOFF_X, H_TAKEOFF_Y, H_U_IN, H_U_OUT, H_V_IN, H_V_OUT,
+                     HAS_TAKEOFF, TAKEOFF_ALPHA, TAKEOFF_T, TAKEOFF_U, TAKEOFF_V, TAKEOFF_X, TAKEOFF_Y, U, V,
+                     WRAPS, X, Y, Y_MAX)
+
+
+@kernel
+def wrap_into_period(x, period):
+    return x - period * math.floor(x / period)
+
+
+@kernel
+def finish_hop(state, i, x_land, y_land, t_land, u_in, v_in, alpha, stage, consts, hops, counters):
+    """Close grain i's current hop at a landing contact and record it."""
+    if state[i, HAS_TAKEOFF] == 0.0:
+        return
+    k = counters[C_HOPS]
+    if k >= hops.shape[0]:
+        return
+    period = consts.period
+    y_max = max(state[i, Y_MAX], y_land)
+    height = y_max - state[i, TAKEOFF_Y]
+    hops[k, H_LENGTH] = x_land + state[i, WRAPS] * period - state[i, TAKEOFF_X]
+    hops[k, H_HEIGHT] = height
+    hops[k, H_MAX_HEIGHT] = y_max
+    hops[k, H_DURATION] = t_land - state[i, TAKEOFF_T]
+    hops[k, H_TAKEOFF_X] = wrap_into_period(state[i, TAKEOFF_X], period)
+    hops[k, H_TAKEOFF_Y] = state[i, TAKEOFF_Y]
+    hops[k, H_LANDING_X] = wrap_into_period(x_land, period)
+    hops[k, H_LANDING_Y] = y_land
+    hops[k, H_U_IN] = u_in
+    hops[k, H_V_IN] = v_in
+    hops[k, H_U_OUT] = state[i, TAKEOFF_U]
+    hops[k, H_V_OUT] = state[i, TAKEOFF_V]
+    hops[k, H_ALPHA_TAKEOFF] = state[i, TAKEOFF_ALPHA]
+    hops[k, H_ALPHA_LANDING] = alpha
+    hops[k, H_STAGE] = stage
+    hops[k, H_PARTICLE] = i
+    hops[k, H_LANDING_T] = t_land
+    counters[C_HOPS] = k + 1
+    if height >= consts.min_hop_height:
+        state[i, CONTACTS_SINCE_SALTATION] = 0.0
+
+
+@kernel
+def start_hop(state, i, x, y, t, u_out, v_out, alpha, period):
+    """Grain i leaves a bed contact at (x, y) with velocity (u_out, v_out)."""
+    state[i, TAKEOFF_X] = x + state[i, WRAPS] * period  # unwrapped, so that lengths span periods
+    state[i, TAKEOFF_Y] = y
+    state[i, TAKEOFF_T] = t
+    state[i, TAKEOFF_U] = u_out
+    state[i, TAKEOFF_V] = v_out
+    state[i, TAKEOFF_ALPHA] = alpha
+    state[i, Y_MAX] = y
+    state[i, HAS_TAKEOFF] = 1.0
+
+
+@kernel
+def reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters):
+    """A deposited grain is re-entrained at once (MODEL.md §6): a random x, just above the bed
+    there, launched with a rebound velocity drawn from the pilot's saltation rebounds."""
+    counters[C_DEPOSITIONS] += 1
+    x = np.random.random() * consts.period
+    y = surface_height(x, lookup_x, lookup_y, first_grain_of_cell, consts) + consts.surface_clearance
+    if n_launch > 0:
+        k = np.random.randint(0, n_launch)
+        u, v = launch_u[k], launch_v[k]
+    else:
+        u, v = 0.0, consts.launch_speed
+    state[i, X] = x
+    state[i, Y] = y
+    state[i, U] = u
+    state[i, V] = v
+    state[i, WRAPS] = 0.0
+    state[i, Y_MAX] = y
+    state[i, HAS_TAKEOFF] = 0.0
+    state[i, CONTACTS_SINCE_SALTATION] = 0.0

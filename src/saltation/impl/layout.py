@@ -1,0 +1,54 @@
+"""Column layout of the arrays the kernels share with the Python driver.
+
+Numba treats module-level integers as compile-time constants, so naming the columns costs nothing.
+"""
+
+from collections import namedtuple
+
+# --- particle state: one row per moving grain -------------------------------------------------
+X, Y, U, V = 0, 1, 2, 3
+X_START, Y_START = 4, 5  # position at the start of the current step
+TAKEOFF_X, TAKEOFF_Y, TAKEOFF_T, TAKEOFF_U, TAKEOFF_V, TAKEOFF_ALPHA = 6, 7, 8, 9, 10, 11
+Y_MAX = 12
+HAS_TAKEOFF = 13  # 1.0 once the grain has left a bed contact (the flight is then a hop)
+CONTACTS_SINCE_SALTATION = 14
+WRAPS = 15  # periods crossed: unwrapped x = X + WRAPS * L
+N_STATE = 16
+
+# --- one row per recorded hop (MODEL.md §10) ------------------------------------------------------
+HOP_FIELDS = (
+    "length", "height", "max_height", "duration", "takeoff_x", "takeoff_y", "landing_x", "landing_y",
+    "u_in", "v_in", "u_out", "v_out", "alpha_takeoff", "alpha_landing", "stage", "particle", "landing_time",
+)
+(H_LENGTH, H_HEIGHT, H_MAX_HEIGHT, H_DURATION, H_TAKEOFF_X, H_TAKEOFF_Y, H_LANDING_X, H_LANDING_Y,
+ H_U_IN, H_V_IN, H_U_OUT, H_V_OUT, H_ALPHA_TAKEOFF, H_ALPHA_LANDING, H_STAGE, H_PARTICLE, H_LANDING_T) = range(17)
+N_HOP = len(HOP_FIELDS)
+
+STAGE_SPINUP, STAGE_PILOT, STAGE_GROUP = 0, 1, 2
+STAGE_NAMES = ("pilot_spinup", "pilot", "group")
+
+# --- one row per virtual grain of the temporarily-set bed -----------------------------------------
+VIRTUAL_FIELDS = ("time", "x", "y", "particle")
+VG_T, VG_X, VG_Y, VG_PARTICLE = range(4)
+N_VIRTUAL = 4
+
+# --- counters (int64) ----------------------------------------------------------------------------
+COUNTER_NAMES = ("bed_contacts", "grain_collisions", "depositions", "steps", "hops_in_buffer",
+                 "virtual_grains_in_buffer", "contact_events", "deposited_by_speed",
+                 "deposited_by_contacts", "deposited_in_pocket")
+(C_BED_CONTACTS, C_GRAIN_COLLISIONS, C_DEPOSITIONS, C_STEPS, C_HOPS, C_VIRTUAL, C_CONTACT_EVENTS,
+ C_DEP_SPEED, C_DEP_CONTACTS, C_DEP_POCKET) = range(10)
+N_COUNTERS = len(COUNTER_NAMES)
+
+# --- time-weighted totals (float64) -------------------------------------------------------------
+T_TIME, T_U_TIME, T_BELOW, T_ABOVE = 0, 1, 2, 3
+N_TOTALS = 4
+
+MAX_CONTACTS_PER_STEP = 16
+
+KernelConstants = namedtuple("KernelConstants", [
+    "diameter", "viscosity", "drag_coefficient_inf", "drag_factor", "gravity_x", "gravity_y",
+    "inverse_mass_factor", "period", "bed_e", "bed_f", "particle_e", "particle_f", "bed_kind",
+    "collision_level", "lookup_origin", "cell_width", "min_hop_height", "deposition_speed",
+    "max_contacts_without_saltation", "launch_speed", "surface_clearance", "height_bin",
+])

@@ -1,0 +1,79 @@
+"""The whole time loop inside njit: RK4 for every grain, bed contacts, grain–grain collisions,
+periodic wrap, and the time-weighted statistics of the existence density (MODEL.md §7, §10).
+
+``advance`` runs up to ``n_steps`` steps and returns early when a record buffer is nearly full, so
+the Python driver can drain the buffers, judge convergence and show progress between calls.
+"""
+
+import math
+
+import numpy as np
+
+from ..physics.equation_of_motion import rk4_step
+from .bed_contact import move_with_bed_contacts
+from .grain_contacts import resolve_grain_collisions
+from .jit import kernel
+from .layout import (C_HOPS, C_STEPS, C_VIRTUAL, MAX_CONTACTS_PER_STEP, T_ABOVE, T_BELOW, T_TIME, T_U_TIME,
+                     U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START)
+
+
+@kernel
+def seed_engine(seed):
+    """Seed numba's own generator (used for virtual grains and re-entrainment)."""
+    np.random.seed(seed)
+
+
+@kernel
+def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_dy, flow_u, consts,
+            lookup_x, lookup_y, first_grain_of_cell, launch_u, launch_v, n_launch,
+            hops, virtual, counters, totals, time_in_bin, u_time_in_bin,
+            n_cells, cell_start, order, cell_of, pairs):
+    n = state.shape[0]
+    n_bins = time_in_bin.shape[0]
+    bin_width = consts.height_bin
+    period = consts.period
+    hop_reserve = n * (MAX_CONTACTS_PER_STEP + 2) * 2
+    steps = 0
+    for k in range(n_steps):
+        if counters[C_HOPS] + hop_reserve > hops.shape[0] or counters[C_VIRTUAL] + hop_reserve * MAX_CONTACTS_PER_STEP > virtual.shape[0]:
+            break
+        t = t_start + k * dt
+        for i in range(n):
+            x0 = state[i, X]
+            y0 = state[i, Y]
+            u0 = state[i, U]
+            v0 = state[i, V]
+            state[i, X_START] = x0
+            state[i, Y_START] = y0
+            x1, y1, u1, v1 = rk4_step(x0, y0, u0, v0, dt, flow_y0, flow_dy, flow_u, consts)
+            move_with_bed_contacts(state, i, x0, y0, x1, y1, u0, v0, u1, v1, t, dt, stage,
+                                   lookup_x, lookup_y, first_grain_of_cell, consts,
+                                   launch_u, launch_v, n_launch, hops, virtual, counters)
+        if n > 1:
+            resolve_grain_collisions(state, t, dt, stage, lookup_x, lookup_y, first_grain_of_cell, consts,
+                                     launch_u, launch_v, n_launch, hops, virtual, counters,
+                                     n_cells, cell_start, order, cell_of, pairs)
+        for i in range(n):
+            x = state[i, X]
+            if x >= period or x < 0.0:
+                wraps = math.floor(x / period)
+                state[i, X] = x - wraps * period
+                state[i, WRAPS] += wraps
+            y = state[i, Y]
+            if y > state[i, Y_MAX]:
+                state[i, Y_MAX] = y
+            u = state[i, U]
+            totals[T_TIME] += dt
+            totals[T_U_TIME] += u * dt
+            if y < 0.0:
+                totals[T_BELOW] += dt
+            else:
+                b = int(y / bin_width)
+                if b < n_bins:
+                    time_in_bin[b] += dt
+                    u_time_in_bin[b] += u * dt
+                else:
+                    totals[T_ABOVE] += dt
+        steps += 1
+    counters[C_STEPS] += steps
+    return steps

@@ -1,0 +1,232 @@
+"""The xarray Dataset of one run (MODEL.md §10): CF units and long names, ACDD global attributes,
+every parameter, the engine version and source hash."""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+
+import numpy as np
+import xarray as xr
+
+from .. import provenance
+from ..beds.temporarily_set import count_virtual_grain_overlaps
+from ..impl import layout
+from ..simulation import SimulationResult, StageResult, saltation_mask
+
+STAGES = ("pilot", "group")
+
+HOP_VARIABLES = {
+    # field: (variable name, units, long name)
+    "length": ("hop_length", "m", "hop length, landing minus take-off x (unwrapped)"),
+    "height": ("hop_height", "m", "hop height, maximum centre height minus take-off centre height"),
+    "max_height": ("hop_max_centre_height", "m", "maximum centre height during the hop"),
+    "duration": ("hop_duration", "s", "hop duration"),
+    "takeoff_x": ("takeoff_x", "m", "take-off contact x within the period"),
+    "takeoff_y": ("takeoff_y", "m", "take-off contact centre height"),
+    "landing_x": ("landing_x", "m", "landing contact x within the period"),
+    "landing_y": ("landing_y", "m", "landing contact centre height"),
+    "u_in": ("u_in", "m s-1", "streamwise velocity just before the landing contact"),
+    "v_in": ("v_in", "m s-1", "bed-normal velocity just before the landing contact"),
+    "u_out": ("u_out", "m s-1", "streamwise velocity just after the take-off contact"),
+    "v_out": ("v_out", "m s-1", "bed-normal velocity just after the take-off contact"),
+    "alpha_takeoff": ("alpha_takeoff", "rad", "contact angle alpha of the take-off contact (eq. 6)"),
+    "alpha_landing": ("alpha_landing", "rad", "contact angle alpha of the landing contact (eq. 6)"),
+    "particle": ("hop_particle", "1", "index of the grain within its stage"),
+    "landing_time": ("landing_time", "s", "simulated time of the landing contact within its stage"),
+}
+
+COUNTERS = {
+    "bed_contacts": "bed contacts",
+    "contact_events": "time steps with at least one bed contact (hop ends)",
+    "grain_collisions": "grain-grain collisions",
+    "depositions": "depositions (trapped grains re-entrained)",
+    "deposited_by_speed": "depositions: speed after contact below v_dep",
+    "deposited_by_contacts": "depositions: too many contacts without a saltation",
+    "deposited_in_pocket": "depositions: kept bouncing in a pocket within one step",
+    "steps": "time steps",
+}
+
+
+def _stage_list(result: SimulationResult) -> list[StageResult | None]:
+    return [result.pilot, result.group]
+
+
+def build_dataset(result: SimulationResult) -> xr.Dataset:
+    params = result.params
+    d = params.grain_diameter
+    edges = result.pilot.tracker.height_edges
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    stages = _stage_list(result)
+
+    ds = xr.Dataset()
+    ds = ds.assign_coords(
+        height=("height", centres, {"units": "m", "long_name": "height of the grain centre above the bed datum",
+                                     "standard_name": "height", "bin_width": float(edges[1] - edges[0])}),
+        stage=("stage", np.array(STAGES, dtype=object), {"long_name": "run stage"}),
+    )
+    e, f = params.bed_restitution
+    scalar_coords = {
+        "bed_model": (params.bed_model, None, "bed model"),
+        "shields": (params.shields, "1", "Shields number"),
+        "seed": (params.seed, "1", "random seed"),
+        "bed_restitution_tangential": (e, "1", "tangential coefficient e at bed contacts"),
+        "bed_restitution_normal": (f, "1", "normal coefficient f at bed contacts"),
+    }
+    for name, (value, units, long_name) in scalar_coords.items():
+        attrs = {"long_name": long_name}
+        if units:
+            attrs["units"] = units
+        ds = ds.assign_coords({name: ((), value, attrs)})
+
+    # --- existence density and velocity by height, per stage ---
+    dens = np.full((2, centres.size), np.nan)
+    umean = np.full((2, centres.size), np.nan)
+    for k, st in enumerate(stages):
+        if st is not None:
+            dens[k] = st.tracker.existence_density()
+            umean[k] = st.tracker.mean_velocity_by_height()
+    ds["existence_density"] = (("stage", "height"), dens,
+                               {"units": "m-1", "long_name": "vertical existence probability density of the grain centre "
+                                                             "(time-weighted over all grains, integral 1 over the bins)"})
+    ds["mean_particle_velocity_by_height"] = (("stage", "height"), umean,
+                                              {"units": "m s-1", "long_name": "mean streamwise particle velocity at each height"})
+
+    # --- hops ---
+    hop_blocks = []
+    for st in stages:
+        if st is not None:
+            hop_blocks.append(st.tracker.hop_records())
+    hops = np.concatenate(hop_blocks) if hop_blocks else np.zeros((0, layout.N_HOP))
+    for fld, (name, units, long_name) in HOP_VARIABLES.items():
+        column = layout.HOP_FIELDS.index(fld)
+        ds[name] = (("hop",), hops[:, column].astype(np.float64 if fld != "particle" else np.int32),
+                    {"units": units, "long_name": long_name})
+    ds["hop_stage"] = (("hop",), hops[:, layout.H_STAGE].astype(np.int8),
+                       {"long_name": "run stage of the hop", "flag_values": np.array([0, 1, 2], dtype=np.int8),
+                        "flag_meanings": " ".join(layout.STAGE_NAMES)})
+    ds["is_saltation"] = (("hop",), saltation_mask(hops, params).astype(np.int8),
+                          {"long_name": "hop height >= min_hop_height (a saltation, not a micro-hop)",
+                           "flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "micro_hop saltation"})
+
+    # --- per-stage summaries and counters ---
+    def per_stage(fn, default=np.nan):
+        return np.array([fn(st) if st is not None else default for st in stages])
+
+    def stage_hops(st):
+        code = layout.STAGE_PILOT if st.name == "pilot" else layout.STAGE_GROUP
+        return hops[hops[:, layout.H_STAGE] == code]
+
+    def salt(st):
+        h = stage_hops(st)
+        return h[saltation_mask(h, params)]
+
+    ds["saltations"] = ("stage", per_stage(lambda st: len(salt(st)), 0).astype(np.int64), {"units": "1", "long_name": "number of saltations"})
+    ds["micro_hop_fraction"] = ("stage", per_stage(lambda st: 1 - len(salt(st)) / max(1, len(stage_hops(st)))),
+                                {"units": "1", "long_name": "fraction of hops lower than min_hop_height"})
+    ds["mean_saltation_length"] = ("stage", per_stage(lambda st: salt(st)[:, layout.H_LENGTH].mean() if len(salt(st)) else np.nan),
+                                   {"units": "m", "long_name": "mean saltation length"})
+    ds["mean_saltation_height"] = ("stage", per_stage(lambda st: salt(st)[:, layout.H_HEIGHT].mean() if len(salt(st)) else np.nan),
+                                   {"units": "m", "long_name": "mean saltation height"})
+    for name, long_name in COUNTERS.items():
+        ds[name] = ("stage", per_stage(lambda st: st.tracker.counter(name), 0).astype(np.int64),
+                    {"units": "1", "long_name": long_name})
+    ds["n_grains"] = ("stage", per_stage(lambda st: st.tracker.n_grains, 0).astype(np.int64), {"units": "1", "long_name": "number of moving grains"})
+    ds["simulated_time"] = ("stage", per_stage(lambda st: st.tracker.time), {"units": "s", "long_name": "simulated time"})
+    ds["wall_time"] = ("stage", per_stage(lambda st: st.wall_time), {"units": "s", "long_name": "wall-clock time of the stage"})
+    ds["mean_particle_velocity"] = ("stage", per_stage(lambda st: st.tracker.mean_particle_velocity()),
+                                    {"units": "m s-1", "long_name": "time-weighted mean streamwise particle velocity"})
+    ds["time_fraction_below_bins"] = ("stage", per_stage(lambda st: st.tracker.fraction_outside_bins()[0]),
+                                      {"units": "1", "long_name": "fraction of grain time with the centre below y = 0"})
+    ds["time_fraction_above_bins"] = ("stage", per_stage(lambda st: st.tracker.fraction_outside_bins()[1]),
+                                      {"units": "1", "long_name": "fraction of grain time with the centre above the top bin"})
+    ds["stage_converged"] = ("stage", per_stage(lambda st: int(st.converged), 0).astype(np.int8),
+                             {"long_name": "stage stopped on its criterion (1) or at its time limit (0)",
+                              "flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "time_limit criterion_met"})
+    ds["grains_per_unit_area"] = ((), float(result.grains_per_area),
+                                  {"units": "m-2", "long_name": "moving grains per unit bed area from Meyer-Peter & Mueller"})
+    ds["pilot_spinup_time"] = ((), float(result.pilot.spinup_time), {"units": "s", "long_name": "simulated time of the pilot spin-up"})
+
+    # --- virtual grains (temporarily-set bed) and their overlaps (Fig. 6) ---
+    vg_blocks, vg_stage = [], []
+    for k, st in enumerate(stages):
+        if st is not None:
+            block = st.tracker.virtual_records()
+            vg_blocks.append(block)
+            vg_stage.append(np.full(len(block), k, dtype=np.int8))
+    vg = np.concatenate(vg_blocks) if vg_blocks else np.zeros((0, layout.N_VIRTUAL))
+    vst = np.concatenate(vg_stage) if vg_stage else np.zeros(0, dtype=np.int8)
+    ds["virtual_grain_time"] = (("virtual_grain",), vg[:, layout.VG_T], {"units": "s", "long_name": "time a virtual bed grain was placed"})
+    ds["virtual_grain_x"] = (("virtual_grain",), vg[:, layout.VG_X], {"units": "m", "long_name": "virtual bed grain centre x"})
+    ds["virtual_grain_y"] = (("virtual_grain",), vg[:, layout.VG_Y], {"units": "m", "long_name": "virtual bed grain centre height"})
+    ds["virtual_grain_stage"] = (("virtual_grain",), vst, {"long_name": "stage index (0 pilot, 1 group)"})
+    overlaps = np.zeros(2, dtype=np.int64)
+    overlapping = np.zeros(2, dtype=np.int64)
+    for k in range(2):
+        sel = vg[vst == k]
+        if len(sel):
+            order = np.argsort(sel[:, layout.VG_T], kind="stable")
+            sel = sel[order]
+            overlaps[k], overlapping[k] = count_virtual_grain_overlaps(
+                np.ascontiguousarray(sel[:, layout.VG_T]), np.ascontiguousarray(sel[:, layout.VG_X]),
+                np.ascontiguousarray(sel[:, layout.VG_Y]), params.virtual_grain_memory, d, params.domain_length)
+    ds["virtual_grain_overlaps"] = ("stage", overlaps, {"units": "1", "long_name": "pairs of virtual bed grains placed within "
+                                                        "virtual_grain_memory of each other that overlap (Fig. 6)"})
+    ds["virtual_grains_overlapping"] = ("stage", overlapping, {"units": "1", "long_name": "virtual bed grains that overlap at least one other"})
+
+    # --- the bed ---
+    ds["bed_grain_x"] = (("bed_grain",), result.bed.grains_x, {"units": "m", "long_name": "bed grain centre x"})
+    ds["bed_grain_y"] = (("bed_grain",), result.bed.grains_y, {"units": "m", "long_name": "bed grain centre height"})
+
+    # --- the flow ---
+    ds["flow_velocity"] = (("flow_height",), result.flow.velocity, {"units": "m s-1", "long_name": f"fluid velocity U(y) ({result.flow.name})"})
+    ds = ds.assign_coords(flow_height=("flow_height", result.flow.y, {"units": "m", "long_name": "height of the flow-profile grid"}))
+
+    # --- convergence trace ---
+    trace = result.group.trace if result.group is not None else []
+    for key, units, long_name in (("time", "s", "simulated time at the checkpoint"),
+                                  ("hops", "1", "hops recorded"), ("saltations", "1", "saltations recorded"),
+                                  ("mean_length", "m", "running mean saltation length"),
+                                  ("mean_height", "m", "running mean saltation height")):
+        ds[f"checkpoint_{key}"] = (("checkpoint",), np.array([row[key] for row in trace], dtype=float),
+                                   {"units": units, "long_name": long_name + " (group stage)"})
+
+    ds.attrs.update(global_attributes(result))
+    return ds
+
+
+def global_attributes(result: SimulationResult) -> dict:
+    params = result.params
+    now = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
+    attrs = {
+        "Conventions": "CF-1.10, ACDD-1.3",
+        "title": f"Bedload saltation over the {params.bed_model.replace('_', '-')} bed at Shields number {params.shields:g}",
+        "summary": ("Lagrangian 2-D tracking of saltating grains (RK4, log-law clear-water flow, E0 bed contacts, "
+                    "hard-sphere grain collisions) after Gotoh, Watanabe, Tsujimoto & Nakagawa; pilot stage with one "
+                    "grain and group stage with the Meyer-Peter & Mueller number of grains."),
+        "source": f"saltation engine {provenance.engine_version()} (source sha256 {provenance.engine_source_hash()})",
+        "history": f"{now} created by saltation {provenance.engine_version()}",
+        "date_created": now,
+        "engine_version": provenance.engine_version(),
+        "engine_source_hash": provenance.engine_source_hash(),
+        "package_versions": json.dumps(provenance.package_versions(), sort_keys=True),
+        "flow_profile": result.flow.name,
+        "seed": int(params.seed),
+        "pilot_stop_reason": result.pilot.stop_reason,
+        "group_stop_reason": result.group.stop_reason if result.group else "no group stage",
+        "parameters_json": json.dumps(params.to_dict(), sort_keys=True),
+    }
+    for key, value in params.to_dict().items():
+        if key == "labels":
+            for lk, lv in value.items():
+                attrs[f"label_{lk}"] = lv
+            continue
+        if value is None:
+            value = "table2"
+        elif isinstance(value, bool):
+            value = int(value)
+        attrs[f"param_{key}"] = value
+    e, f = params.bed_restitution
+    attrs["param_bed_restitution_tangential"] = e
+    attrs["param_bed_restitution_normal"] = f
+    return attrs

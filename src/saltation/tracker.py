@@ -1,0 +1,165 @@
+"""A set of grains moving over one bed in one flow: the arrays the kernels work on, and their
+draining into Python records between kernel calls."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .beds.bed import Bed
+from .flow.profile import FlowProfile
+from .impl import layout
+from .impl.neighbours import number_of_cells
+from .impl.time_loop import advance
+
+HOP_BUFFER_ROWS = 1 << 16
+VIRTUAL_BUFFER_ROWS = 1 << 18
+
+
+def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
+    d = params.grain_diameter
+    R = params.submerged_specific_gravity
+    e, f = params.bed_restitution
+    theta = params.slope_angle
+    return layout.KernelConstants(
+        diameter=float(d),
+        viscosity=float(params.kinematic_viscosity),
+        drag_coefficient_inf=float(params.drag_coefficient_inf),
+        drag_factor=float(params.shape_factor_2d / (2.0 * params.shape_factor_3d * d)),
+        gravity_x=float(R * params.gravity * np.sin(theta)),
+        gravity_y=float(-R * params.gravity * np.cos(theta)),
+        inverse_mass_factor=float(1.0 / (params.specific_gravity + params.added_mass_coefficient)),
+        period=float(params.domain_length),
+        bed_e=float(e),
+        bed_f=float(f),
+        particle_e=float(params.particle_restitution_tangential),
+        particle_f=float(params.particle_restitution_normal),
+        bed_kind=int(bed.kind),
+        collision_level=float(bed.collision_level if not bed.is_stored else 0.0),
+        lookup_origin=float(bed.lookup_origin),
+        cell_width=float(bed.cell_width),
+        min_hop_height=float(params.min_hop_height_over_d * d),
+        deposition_speed=float(params.deposition_speed),
+        max_contacts_without_saltation=float(params.max_contacts_without_saltation),
+        launch_speed=float(params.launch_speed_over_ustar * params.friction_velocity),
+        surface_clearance=float(1e-3 * d),
+        height_bin=float(params.height_bin_over_d * d),
+    )
+
+
+class Tracker:
+    """The grains of one stage and their running statistics."""
+
+    def __init__(self, params, bed: Bed, flow: FlowProfile, initial_state: np.ndarray):
+        self.params = params
+        self.bed = bed
+        self.flow = flow
+        self.consts = kernel_constants(params, bed)
+        n = initial_state.shape[0]
+        self.state = np.zeros((n, layout.N_STATE))
+        self.state[:, : initial_state.shape[1]] = initial_state
+        self.state[:, layout.Y_MAX] = self.state[:, layout.Y]
+        self.hops = np.zeros((HOP_BUFFER_ROWS, layout.N_HOP))
+        self.virtual = np.zeros((VIRTUAL_BUFFER_ROWS, layout.N_VIRTUAL))
+        self.counters = np.zeros(layout.N_COUNTERS, dtype=np.int64)
+        n_bins = int(round(params.height_max_over_d / params.height_bin_over_d))
+        self.height_edges = np.arange(n_bins + 1) * params.height_bin_over_d * params.grain_diameter
+        self.launch_u = np.zeros(1)
+        self.launch_v = np.zeros(1)
+        self.n_launch = 0
+        self.n_cells = int(number_of_cells(params.domain_length, params.grain_diameter))
+        self.cell_start = np.zeros(self.n_cells + 1, dtype=np.int64)
+        self.order = np.zeros(n, dtype=np.int64)
+        self.cell_of = np.zeros(n, dtype=np.int64)
+        self.pairs = np.zeros((max(16, 8 * n), 2), dtype=np.int64)
+        self.steps = 0
+        self._hop_chunks: list[np.ndarray] = []
+        self._virtual_chunks: list[np.ndarray] = []
+        self.reset_statistics()
+
+    @property
+    def n_grains(self) -> int:
+        return self.state.shape[0]
+
+    def reset_statistics(self) -> None:
+        n_bins = self.height_edges.size - 1
+        self.time_in_bin = np.zeros(n_bins)
+        self.u_time_in_bin = np.zeros(n_bins)
+        self.totals = np.zeros(layout.N_TOTALS)
+
+    def set_launch_sample(self, u_out: np.ndarray, v_out: np.ndarray) -> None:
+        if len(u_out) == 0:
+            return
+        self.launch_u = np.ascontiguousarray(u_out, dtype=np.float64)
+        self.launch_v = np.ascontiguousarray(v_out, dtype=np.float64)
+        self.n_launch = int(len(u_out))
+
+    @property
+    def time(self) -> float:
+        return self.steps * self.params.dt
+
+    def steps_for(self, duration: float) -> int:
+        return max(1, int(round(duration / self.params.dt)))
+
+    def run(self, n_steps: int, stage: int) -> None:
+        """Advance by ``n_steps`` time steps, draining the record buffers as needed."""
+        dt = self.params.dt
+        todo = int(n_steps)
+        while todo > 0:
+            done = advance(self.state, todo, self.time, dt, stage, self.flow.y0, self.flow.dy, self.flow.velocity,
+                           self.consts, self.bed.lookup_x, self.bed.lookup_y, self.bed.first_grain_of_cell,
+                           self.launch_u, self.launch_v, self.n_launch, self.hops, self.virtual, self.counters,
+                           self.totals, self.time_in_bin, self.u_time_in_bin,
+                           self.n_cells, self.cell_start, self.order, self.cell_of, self.pairs)
+            todo -= done
+            self.steps += done
+            self._drain()
+
+    def _drain(self) -> None:
+        k = int(self.counters[layout.C_HOPS])
+        if k:
+            self._hop_chunks.append(self.hops[:k].copy())
+            self.counters[layout.C_HOPS] = 0
+        k = int(self.counters[layout.C_VIRTUAL])
+        if k:
+            self._virtual_chunks.append(self.virtual[:k].copy())
+            self.counters[layout.C_VIRTUAL] = 0
+
+    def hop_records(self) -> np.ndarray:
+        if not self._hop_chunks:
+            return np.zeros((0, layout.N_HOP))
+        if len(self._hop_chunks) > 1:
+            self._hop_chunks = [np.concatenate(self._hop_chunks)]
+        return self._hop_chunks[0]
+
+    def virtual_records(self) -> np.ndarray:
+        if not self._virtual_chunks:
+            return np.zeros((0, layout.N_VIRTUAL))
+        if len(self._virtual_chunks) > 1:
+            self._virtual_chunks = [np.concatenate(self._virtual_chunks)]
+        return self._virtual_chunks[0]
+
+    def counter(self, name: str) -> int:
+        return int(self.counters[layout.COUNTER_NAMES.index(name)])
+
+    # --- statistics of what has been tracked so far -------------------------------------------
+    def existence_density(self) -> np.ndarray:
+        """Time-weighted probability density of the centre height over the bins (integral 1 over
+        the binned range)."""
+        total = self.time_in_bin.sum()
+        if total <= 0:
+            return np.zeros_like(self.time_in_bin)
+        return self.time_in_bin / (total * np.diff(self.height_edges))
+
+    def mean_velocity_by_height(self) -> np.ndarray:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(self.time_in_bin > 0, self.u_time_in_bin / self.time_in_bin, np.nan)
+
+    def mean_particle_velocity(self) -> float:
+        t = self.totals[layout.T_TIME]
+        return float(self.totals[layout.T_U_TIME] / t) if t > 0 else float("nan")
+
+    def fraction_outside_bins(self) -> tuple[float, float]:
+        t = self.totals[layout.T_TIME]
+        if t <= 0:
+            return 0.0, 0.0
+        return float(self.totals[layout.T_BELOW] / t), float(self.totals[layout.T_ABOVE] / t)
