@@ -11,8 +11,10 @@ from .impl import layout
 from .impl.neighbours import number_of_cells
 from .impl.time_loop import advance
 
-HOP_BUFFER_ROWS = 1 << 16
-VIRTUAL_BUFFER_ROWS = 1 << 18
+# Buffers hold many steps' worth of records; the kernel returns when fewer than a step's worth of
+# rows are left (see time_loop.advance), and they are drained into Python lists.
+MIN_BUFFER_ROWS = 1 << 16
+BUFFER_STEPS = 64
 
 
 def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
@@ -24,6 +26,7 @@ def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
         diameter=float(d),
         viscosity=float(params.kinematic_viscosity),
         drag_coefficient_inf=float(params.drag_coefficient_inf),
+        stokes_drag_speed=float(24.0 * params.kinematic_viscosity / d),
         drag_factor=float(params.shape_factor_2d / (2.0 * params.shape_factor_3d * d)),
         gravity_x=float(R * params.gravity * np.sin(theta)),
         gravity_y=float(-R * params.gravity * np.cos(theta)),
@@ -43,6 +46,8 @@ def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
         launch_speed=float(params.launch_speed_over_ustar * params.friction_velocity),
         surface_clearance=float(1e-3 * d),
         height_bin=float(params.height_bin_over_d * d),
+        # above this centre height no bed contact is possible (quick rejection in the hot loop)
+        bed_reach_top=float((bed.grains_y.max() if bed.is_stored else bed.collision_level) + d),
     )
 
 
@@ -58,8 +63,10 @@ class Tracker:
         self.state = np.zeros((n, layout.N_STATE))
         self.state[:, : initial_state.shape[1]] = initial_state
         self.state[:, layout.Y_MAX] = self.state[:, layout.Y]
-        self.hops = np.zeros((HOP_BUFFER_ROWS, layout.N_HOP))
-        self.virtual = np.zeros((VIRTUAL_BUFFER_ROWS, layout.N_VIRTUAL))
+        reserve = layout.RECORDS_PER_GRAIN_STEP * n
+        self.hops = np.zeros((max(MIN_BUFFER_ROWS, BUFFER_STEPS * reserve), layout.N_HOP))
+        virtual_rows = max(MIN_BUFFER_ROWS, BUFFER_STEPS * reserve * layout.MAX_CONTACTS_PER_STEP) if not bed.is_stored else 1
+        self.virtual = np.zeros((virtual_rows, layout.N_VIRTUAL))
         self.counters = np.zeros(layout.N_COUNTERS, dtype=np.int64)
         n_bins = int(round(params.height_max_over_d / params.height_bin_over_d))
         self.height_edges = np.arange(n_bins + 1) * params.height_bin_over_d * params.grain_diameter
@@ -105,11 +112,13 @@ class Tracker:
         dt = self.params.dt
         todo = int(n_steps)
         while todo > 0:
-            done = advance(self.state, todo, self.time, dt, stage, self.flow.y0, self.flow.dy, self.flow.velocity,
+            done = advance(self.state, todo, self.time, dt, stage, self.flow.y0, 1.0 / self.flow.dy, self.flow.velocity,
                            self.consts, self.bed.lookup_x, self.bed.lookup_y, self.bed.first_grain_of_cell,
                            self.launch_u, self.launch_v, self.n_launch, self.hops, self.virtual, self.counters,
                            self.totals, self.time_in_bin, self.u_time_in_bin,
                            self.n_cells, self.cell_start, self.order, self.cell_of, self.pairs)
+            if done == 0 and todo > 0 and self.counters[layout.C_HOPS] == 0 and self.counters[layout.C_VIRTUAL] == 0:
+                raise RuntimeError("record buffers too small for one step")  # cannot happen with records_per_step
             todo -= done
             self.steps += done
             self._drain()

@@ -8,8 +8,8 @@ from .jit import kernel
 
 
 @kernel
-def flow_velocity(y, y0, dy, table):
-    position = (y - y0) / dy
+def flow_velocity(y, y0, inverse_dy, table):
+    position = (y - y0) * inverse_dy
     if position <= 0.0:
         return table[0]
     last = table.shape[0] - 1

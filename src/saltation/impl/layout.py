@@ -46,9 +46,15 @@ N_TOTALS = 4
 
 MAX_CONTACTS_PER_STEP = 16
 
+
+# Hop rows one step may write per grain: a landing in its own move and in the carry-on of up to
+# three grain collisions (the kernel returns before a step could overflow the buffer).
+RECORDS_PER_GRAIN_STEP = 4
+
 KernelConstants = namedtuple("KernelConstants", [
-    "diameter", "viscosity", "drag_coefficient_inf", "drag_factor", "gravity_x", "gravity_y",
+    "diameter", "viscosity", "drag_coefficient_inf", "stokes_drag_speed", "drag_factor", "gravity_x", "gravity_y",
     "inverse_mass_factor", "period", "bed_e", "bed_f", "particle_e", "particle_f", "bed_kind",
     "collision_level", "lookup_origin", "cell_width", "min_hop_height", "deposition_speed",
     "max_contacts_without_saltation", "launch_speed", "surface_clearance", "height_bin",
+    "bed_reach_top",
 ])

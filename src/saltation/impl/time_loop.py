@@ -14,7 +14,7 @@ from .bed_contact import move_with_bed_contacts
 from .grain_contacts import resolve_grain_collisions
 from .jit import kernel
 from .layout import (C_HOPS, C_STEPS, C_VIRTUAL, MAX_CONTACTS_PER_STEP, T_ABOVE, T_BELOW, T_TIME, T_U_TIME,
-                     U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START)
+                     U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START, RECORDS_PER_GRAIN_STEP)
 
 
 @kernel
@@ -24,18 +24,19 @@ def seed_engine(seed):
 
 
 @kernel
-def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_dy, flow_u, consts,
+def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u, consts,
             lookup_x, lookup_y, first_grain_of_cell, launch_u, launch_v, n_launch,
             hops, virtual, counters, totals, time_in_bin, u_time_in_bin,
             n_cells, cell_start, order, cell_of, pairs):
     n = state.shape[0]
     n_bins = time_in_bin.shape[0]
-    bin_width = consts.height_bin
+    inverse_bin_width = 1.0 / consts.height_bin
     period = consts.period
-    hop_reserve = n * (MAX_CONTACTS_PER_STEP + 2) * 2
+    hop_reserve = RECORDS_PER_GRAIN_STEP * n
+    virtual_reserve = hop_reserve * MAX_CONTACTS_PER_STEP if virtual.shape[0] > 1 else 0
     steps = 0
     for k in range(n_steps):
-        if counters[C_HOPS] + hop_reserve > hops.shape[0] or counters[C_VIRTUAL] + hop_reserve * MAX_CONTACTS_PER_STEP > virtual.shape[0]:
+        if counters[C_HOPS] + hop_reserve > hops.shape[0] or counters[C_VIRTUAL] + virtual_reserve > virtual.shape[0]:
             break
         t = t_start + k * dt
         for i in range(n):
@@ -45,10 +46,16 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_dy, flow_u, consts
             v0 = state[i, V]
             state[i, X_START] = x0
             state[i, Y_START] = y0
-            x1, y1, u1, v1 = rk4_step(x0, y0, u0, v0, dt, flow_y0, flow_dy, flow_u, consts)
-            move_with_bed_contacts(state, i, x0, y0, x1, y1, u0, v0, u1, v1, t, dt, stage,
-                                   lookup_x, lookup_y, first_grain_of_cell, consts,
-                                   launch_u, launch_v, n_launch, hops, virtual, counters)
+            x1, y1, u1, v1 = rk4_step(x0, y0, u0, v0, dt, flow_y0, flow_inverse_dy, flow_u, consts)
+            if y1 > consts.bed_reach_top and y0 > consts.bed_reach_top:
+                state[i, X] = x1  # in free flight, well above any bed grain
+                state[i, Y] = y1
+                state[i, U] = u1
+                state[i, V] = v1
+            else:
+                move_with_bed_contacts(state, i, x0, y0, x1, y1, u0, v0, u1, v1, t, dt, stage,
+                                       lookup_x, lookup_y, first_grain_of_cell, consts,
+                                       launch_u, launch_v, n_launch, hops, virtual, counters)
         if n > 1:
             resolve_grain_collisions(state, t, dt, stage, lookup_x, lookup_y, first_grain_of_cell, consts,
                                      launch_u, launch_v, n_launch, hops, virtual, counters,
@@ -68,7 +75,7 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_dy, flow_u, consts
             if y < 0.0:
                 totals[T_BELOW] += dt
             else:
-                b = int(y / bin_width)
+                b = int(y * inverse_bin_width)
                 if b < n_bins:
                     time_in_bin[b] += dt
                     u_time_in_bin[b] += u * dt
