@@ -72,3 +72,22 @@ def _closing_grain(xp, yp, xq, yq, diameter, max_rise, height_std):
         if best is None or abs(cy) < abs(best[1]):
             best = (cx, cy)
     return best
+
+
+def stationary_height_density(y, height_std, max_rise):
+    """Stationary density of the grain heights that this reading produces.
+
+    The chain draws y' ~ N(0, σ) and accepts it when |y' − y| < a (a = d sin θ_b). Its kernel
+    K(y'|y) = φ(y') 1{|y' − y| < a} / Z(y), Z(y) = Φ(y + a) − Φ(y − a), is reversible with
+    π(y) ∝ φ(y) Z(y): narrower than N(0, σ) (std 0.271 d for σ = d/3, θ_b = 30°), because the repose
+    condition pulls each grain towards its neighbour. Used as the reference curve of Fig. 4 and by
+    the bed-statistics tests.
+    """
+    from scipy.integrate import quad
+    from scipy.stats import norm
+
+    def unnormalised(v):
+        return norm.pdf(v, 0.0, height_std) * (norm.cdf(v + max_rise, 0.0, height_std) - norm.cdf(v - max_rise, 0.0, height_std))
+
+    total = quad(unnormalised, -12 * height_std, 12 * height_std)[0]
+    return unnormalised(np.asarray(y, dtype=float)) / total

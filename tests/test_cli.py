@@ -1,0 +1,76 @@
+"""The command line: a run writes its file and prints a summary; bad input names the parameter,
+exits with 2 and leaves no output."""
+
+import subprocess
+import sys
+
+import pytest
+import xarray as xr
+
+QUICK = ["--pilot-spinup-hops", "5", "--pilot-saltations", "40", "--group-max-time", "0.3",
+         "--checkpoint-interval", "0.1", "--domain-length-over-d", "40"]
+
+
+def saltation(*args):
+    return subprocess.run([sys.executable, "-m", "saltation.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_run_writes_the_file_and_prints_a_summary(tmp_path):
+    out = tmp_path / "regular.nc"
+    result = saltation("run", "--bed", "regular", "--shields", "0.23", "--seed", "1", "-o", str(out), *QUICK)
+    assert result.returncode == 0, result.stderr
+    assert "saltations" in result.stdout and "mean length" in result.stdout and "wall time" in result.stdout
+    with xr.open_dataset(out) as ds:
+        assert ds.bed_model.item() == "regular"
+        assert int(ds.seed) == 1
+
+
+def test_yaml_config_is_read_and_the_command_line_overrides_it(tmp_path):
+    config = tmp_path / "run.yaml"
+    config.write_text("bed_model: irregular\nshields: 0.3\nseed: 4\n")
+    out = tmp_path / "irregular.nc"
+    result = saltation("run", "--config", str(config), "--seed", "5", "-o", str(out), *QUICK)
+    assert result.returncode == 0, result.stderr
+    with xr.open_dataset(out) as ds:
+        assert ds.bed_model.item() == "irregular"
+        assert float(ds.shields) == pytest.approx(0.3)
+        assert int(ds.seed) == 5
+
+
+def test_help_explains_every_option_with_units():
+    result = saltation("run", "--help")
+    assert result.returncode == 0
+    assert "--grain-diameter" in result.stdout and "[m]" in result.stdout
+    assert "--dt" in result.stdout and "[s]" in result.stdout
+
+
+@pytest.mark.parametrize("args, named", [
+    (["--bed", "sandy"], "--bed"),
+    (["--shields", "-0.2"], "shields"),
+    (["--grain-diameter", "abc"], "grain_diameter"),
+    (["--dt", "0.01"], "dt"),
+    (["--shields", "0.04"], "shields"),
+    (["--seed", "1.5"], "seed"),
+    (["--bed-restitution-normal", "1.5"], "bed_restitution_normal"),
+])
+def test_bad_input_names_the_parameter_exits_2_and_writes_nothing(tmp_path, args, named):
+    out = tmp_path / "out.nc"
+    result = saltation("run", "-o", str(out), *args, *QUICK)
+    assert result.returncode == 2
+    assert named in result.stderr
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_unwritable_output_is_refused_before_the_run(tmp_path):
+    result = saltation("run", "-o", str(tmp_path / "missing-folder" / "out.nc"), *QUICK)
+    assert result.returncode == 2
+    assert "output" in result.stderr
+
+
+def test_unknown_key_in_the_config_file_is_named(tmp_path):
+    config = tmp_path / "run.yaml"
+    config.write_text("shield: 0.3\n")
+    result = saltation("run", "--config", str(config), "-o", str(tmp_path / "out.nc"))
+    assert result.returncode == 2
+    assert "'shield'" in result.stderr
