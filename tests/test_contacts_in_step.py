@@ -14,6 +14,7 @@ from saltation.impl.grain_contacts import resolve_grain_collisions
 from saltation.impl.neighbours import number_of_cells
 from saltation.impl.time_loop import seed_engine
 from saltation.parameters import RunParameters
+from saltation.physics.equation_of_motion import rk4_step
 from saltation.tracker import Tracker
 
 D = 0.005
@@ -26,9 +27,18 @@ def tracker_for(bed_model, positions, **overrides):
     return Tracker(params, bed, still_water_profile(params), np.asarray(positions, dtype=float))
 
 
+def flow_of(tracker):
+    return (tracker.flow.y0, 1.0 / tracker.flow.dy, tracker.flow.velocity)
+
+
+def carry_on(tracker, position, velocity, duration):
+    """Where a grain leaving ``position`` with ``velocity`` is after ``duration`` (RK4, still water)."""
+    return np.array(rk4_step(*position, *velocity, duration, *flow_of(tracker), tracker.consts))
+
+
 def move(tracker, i, start, end, u_start, u_end, stage=layout.STAGE_PILOT):
     t = tracker
-    move_with_bed_contacts(t.state, i, *start, *end, *u_start, *u_end, 0.0, DT, stage,
+    move_with_bed_contacts(t.state, i, *start, *end, *u_start, *u_end, 0.0, DT, stage, flow_of(t),
                            t.bed.lookup_x, t.bed.lookup_y, t.bed.first_grain_of_cell, t.consts,
                            t.launch_u, t.launch_v, t.n_launch, t.hops, t.virtual, t.counters)
 
@@ -39,11 +49,12 @@ def test_vertical_drop_on_a_grain_top_is_caught_at_the_contact_and_reflected():
     y0 = D + 0.5 * DT  # the contact comes half-way through the step
     # act
     move(tracker, 0, (10 * D, y0), (10 * D, y0 - DT), (0.0, -1.0), (0.0, -1.0))
-    # assert: e, f = 0.7, 0.4 (Table 2, regular); then half a step up at 0.4 m/s
-    x, y, u, v = tracker.state[0, :4]
-    assert (u, v) == pytest.approx((0.0, 0.4), abs=1e-12)
-    assert y == pytest.approx(D + 0.4 * 0.5 * DT, rel=1e-12)
-    assert x == pytest.approx(10 * D)
+    # assert: e, f = 0.7, 0.4 (Table 2, regular): leaves the grain top at 0.4 m/s for half a step
+    assert tracker.state[0, layout.TAKEOFF_U] == pytest.approx(0.0, abs=1e-12)
+    assert tracker.state[0, layout.TAKEOFF_V] == pytest.approx(0.4, rel=1e-12)
+    assert tracker.state[0, layout.TAKEOFF_Y] == pytest.approx(D, rel=1e-12)
+    expected = carry_on(tracker, (10 * D, D), (0.0, 0.4), 0.5 * DT)
+    np.testing.assert_allclose(tracker.state[0, :4], expected, rtol=1e-12, atol=1e-15)
     assert tracker.counter("bed_contacts") == 1
 
 
@@ -61,8 +72,8 @@ def test_oblique_contact_uses_the_normal_of_the_touched_grain():
 
     m11, m12, m21, m22 = e0_matrix_eq6(math.radians(20), 0.7, 0.4)
     expected = np.array([m11 * velocity[0] + m12 * velocity[1], m21 * velocity[0] + m22 * velocity[1]])
-    np.testing.assert_allclose(tracker.state[0, 2:4], expected, atol=1e-12)
-    np.testing.assert_allclose(tracker.state[0, :2], contact + expected * 0.7 * DT, atol=1e-12)
+    np.testing.assert_allclose([tracker.state[0, layout.TAKEOFF_U], tracker.state[0, layout.TAKEOFF_V]], expected, atol=1e-12)
+    np.testing.assert_allclose(tracker.state[0, :4], carry_on(tracker, contact, expected, 0.7 * DT), atol=1e-12)
     assert tracker.state[0, layout.TAKEOFF_ALPHA] == pytest.approx(math.radians(20))
 
 
@@ -156,17 +167,18 @@ def test_grain_collision_in_the_step_conserves_momentum_and_separates_the_pair()
     step = 2 * (0.2 * D / 2.0)  # the gap of 0.2 d closes at 2 m/s in half of this step
     state[0, layout.X] += 1.0 * step
     state[1, layout.X] -= 1.0 * step
-    momentum_before = state[:, layout.U].sum(), state[:, layout.V].sum()
     n_cells = number_of_cells(tracker.params.domain_length, D)
     # act
-    resolve_grain_collisions(state, 0.0, step, layout.STAGE_GROUP, tracker.bed.lookup_x, tracker.bed.lookup_y,
+    resolve_grain_collisions(state, 0.0, step, layout.STAGE_GROUP, flow_of(tracker), tracker.bed.lookup_x, tracker.bed.lookup_y,
                              tracker.bed.first_grain_of_cell, tracker.consts, tracker.launch_u, tracker.launch_v, 0,
                              tracker.hops, tracker.virtual, tracker.counters, n_cells,
                              np.zeros(n_cells + 1, dtype=np.int64), np.zeros(2, dtype=np.int64),
                              np.zeros(2, dtype=np.int64), np.zeros((16, 2), dtype=np.int64))
-    # assert: f_p = 0.8 head-on → ∓0.8 m/s, then apart by d + 0.5 * step * 1.6 m/s
+    # assert: f_p = 0.8 head-on → ∓0.8 m/s at the contact; both then carry on for half a step
     assert tracker.counter("grain_collisions") == 1
-    assert (state[:, layout.U].sum(), state[:, layout.V].sum()) == pytest.approx(momentum_before, abs=1e-15)
-    assert state[0, layout.U] == pytest.approx(-0.8)
-    gap = state[1, layout.X] - state[0, layout.X]
-    assert gap == pytest.approx(D + 0.5 * step * 1.6, rel=1e-9)
+    contact_i = np.array([10 * D + 0.5 * step, 4 * D])
+    contact_j = np.array([11.2 * D - 0.5 * step, 4 * D])
+    np.testing.assert_allclose(state[0, :4], carry_on(tracker, contact_i, (-0.8, 0.0), 0.5 * step), rtol=1e-12)
+    np.testing.assert_allclose(state[1, :4], carry_on(tracker, contact_j, (0.8, 0.0), 0.5 * step), rtol=1e-12)
+    # (1, −1) → (−0.8, 0.8): the pair's momentum is unchanged by the collision; they now separate
+    assert state[1, layout.X] - state[0, layout.X] > D

@@ -4,8 +4,10 @@ A particle's step is taken as a straight path between its positions at the start
 step. For a stored bed, the first root of |p(s) − b| = d over the grains in reach is the contact;
 for the temporarily-set bed, it is the crossing of the collision level, against a virtual grain
 drawn at that instant. The particle is moved to the contact, E0 is applied, and it carries on
-along the new velocity for the rest of the step; further contacts in the same step (pockets) are
-resolved the same way.
+from there with the new velocity for the rest of the step — integrated with RK4 over the remaining
+fraction, not as a straight line, so that a contact costs no order of accuracy (a straight
+carry-on leaves an O(dt) error per contact, which shows in the existence density at small τ*,
+where contacts are frequent); further contacts in the same step (pockets) are resolved the same way.
 """
 
 import math
@@ -14,6 +16,7 @@ import numpy as np
 
 from ..beds.bed import STORED_GRAINS
 from ..physics.bed_restitution import contact_angle, rebound_velocity_eq6
+from ..physics.equation_of_motion import rk4_step
 from .bed_geometry import NO_CONTACT, first_stored_contact
 from .hops import finish_hop, reentrain, start_hop
 from .jit import kernel
@@ -24,7 +27,7 @@ MAX_VIRTUAL_DRAWS = 64
 
 
 @kernel
-def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duration, stage,
+def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duration, stage, flow,
                            lookup_x, lookup_y, first_grain_of_cell, consts,
                            launch_u, launch_v, n_launch, hops, virtual, counters):
     """Carry grain i along the path a→b (velocities ua→ub) over ``duration`` seconds from t0,
@@ -32,6 +35,7 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
     stored = consts.bed_kind == STORED_GRAINS
     d = consts.diameter
     contacts = 0
+    rebound_speed2 = 0.0
     exhausted = True
     for _ in range(MAX_CONTACTS_PER_STEP):
         # --- where along the path is the first contact? ---
@@ -93,9 +97,7 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
             # Grazing: the path touches the grain but the velocity already leaves it. Slide on.
             xa, ya = xc, yc
             ua, va = uc, vc
-            ub, vb = uc, vc
-            xb = xc + uc * remaining
-            yb = yc + vc * remaining
+            xb, yb, ub, vb = rk4_step(xc, yc, uc, vc, remaining, flow[0], flow[1], flow[2], consts)
             t0 = tc
             duration = remaining
             continue
@@ -108,11 +110,10 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
         counters[C_BED_CONTACTS] += 1
         state[i, CONTACTS_SINCE_SALTATION] += 1.0
         start_hop(state, i, xc, yc, tc, uo, vo, alpha, consts.period)
+        rebound_speed2 = uo * uo + vo * vo
         xa, ya = xc, yc
         ua, va = uo, vo
-        ub, vb = uo, vo
-        xb = xc + uo * remaining
-        yb = yc + vo * remaining
+        xb, yb, ub, vb = rk4_step(xc, yc, uo, vo, remaining, flow[0], flow[1], flow[2], consts)
         t0 = tc
         duration = remaining
     state[i, X] = xb
@@ -122,7 +123,7 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
     if contacts > 0:
         # Trapping (MODEL.md §6): too slow after the contact, too long without a saltation, or
         # caught in a pocket that keeps it bouncing within one step.
-        if ub * ub + vb * vb < consts.deposition_speed * consts.deposition_speed:
+        if rebound_speed2 < consts.deposition_speed * consts.deposition_speed:
             counters[C_DEP_SPEED] += 1
             reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters)
         elif state[i, CONTACTS_SINCE_SALTATION] >= consts.max_contacts_without_saltation:

@@ -2,12 +2,13 @@
 
 Overlapping pairs are found with the cell list; each pair is taken back to its contact instant by
 linear interpolation of both positions in the step, the hard-sphere rule is applied, and both grains
-carry on for the rest of the step along their new velocities (through the bed-contact routine, so a
-collision never pushes a grain into the bed).
+carry on for the rest of the step from there with their new velocities (RK4, then the bed-contact
+routine, so a collision never pushes a grain into the bed).
 """
 
 import math
 
+from ..physics.equation_of_motion import rk4_step
 from ..physics.grain_collision import grain_collision
 from .bed_contact import move_with_bed_contacts
 from .bed_geometry import is_outside_bed
@@ -17,7 +18,7 @@ from .neighbours import overlapping_pairs
 
 
 @kernel
-def resolve_grain_collisions(state, t, dt, stage, lookup_x, lookup_y, first_grain_of_cell, consts,
+def resolve_grain_collisions(state, t, dt, stage, flow, lookup_x, lookup_y, first_grain_of_cell, consts,
                              launch_u, launch_v, n_launch, hops, virtual, counters,
                              n_cells, cell_start, order, cell_of, pairs):
     period = consts.period
@@ -74,7 +75,7 @@ def resolve_grain_collisions(state, t, dt, stage, lookup_x, lookup_y, first_grai
                 # straight interpolation would cut into the bed, so it acts at the end-of-step position
                 xs = state[g, X]
                 ys = state[g, Y]
-            move_with_bed_contacts(state, g, xs, ys, xs + ug * remaining, ys + vg * remaining,
-                                   ug, vg, ug, vg, t_contact, remaining, stage,
+            xe, ye, ue, ve = rk4_step(xs, ys, ug, vg, remaining, flow[0], flow[1], flow[2], consts)
+            move_with_bed_contacts(state, g, xs, ys, xe, ye, ug, vg, ue, ve, t_contact, remaining, stage, flow,
                                    lookup_x, lookup_y, first_grain_of_cell, consts,
                                    launch_u, launch_v, n_launch, hops, virtual, counters)

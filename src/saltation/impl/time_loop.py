@@ -34,6 +34,7 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u
     period = consts.period
     hop_reserve = RECORDS_PER_GRAIN_STEP * n
     virtual_reserve = hop_reserve * MAX_CONTACTS_PER_STEP if virtual.shape[0] > 1 else 0
+    flow = (flow_y0, flow_inverse_dy, flow_u)
     steps = 0
     for k in range(n_steps):
         if counters[C_HOPS] + hop_reserve > hops.shape[0] or counters[C_VIRTUAL] + virtual_reserve > virtual.shape[0]:
@@ -53,11 +54,11 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u
                 state[i, U] = u1
                 state[i, V] = v1
             else:
-                move_with_bed_contacts(state, i, x0, y0, x1, y1, u0, v0, u1, v1, t, dt, stage,
+                move_with_bed_contacts(state, i, x0, y0, x1, y1, u0, v0, u1, v1, t, dt, stage, flow,
                                        lookup_x, lookup_y, first_grain_of_cell, consts,
                                        launch_u, launch_v, n_launch, hops, virtual, counters)
         if n > 1:
-            resolve_grain_collisions(state, t, dt, stage, lookup_x, lookup_y, first_grain_of_cell, consts,
+            resolve_grain_collisions(state, t, dt, stage, flow, lookup_x, lookup_y, first_grain_of_cell, consts,
                                      launch_u, launch_v, n_launch, hops, virtual, counters,
                                      n_cells, cell_start, order, cell_of, pairs)
         for i in range(n):

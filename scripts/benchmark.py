@@ -1,0 +1,142 @@
+"""Engine benchmark (issue #2): prints the figures quoted in the README.
+
+    python scripts/benchmark.py            # about two minutes on one core
+    python scripts/benchmark.py --json benchmark.json
+
+Measured on one core (NUMBA_NUM_THREADS=1; the engine is single-threaded anyway):
+1. particle-steps per second in free flight (grains far above the bed, no contacts);
+2. the same for a full group-stage run at τ* = 0.23 on the regular bed (the MPM number of grains);
+3. the cost per particle-step of the group stage at N = 100, 500 and 2000 grains at the same areal
+   density (the domain grows with N), to show the O(N) neighbour search;
+4. the start-up time of a run with a warm numba cache (a whole `saltation run` process);
+5. the peak memory and wall time of a default run (pilot + group stage, τ* = 0.23, regular bed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+from saltation.beds import build_bed  # noqa: E402
+from saltation.flow.profile import clear_water_profile  # noqa: E402
+from saltation.impl import layout  # noqa: E402
+from saltation.parameters import RunParameters  # noqa: E402
+from saltation.simulation import initial_group_state, run_pilot, simulate  # noqa: E402
+from saltation.tracker import Tracker  # noqa: E402
+from saltation.warmup import compile_kernels  # noqa: E402
+
+
+def free_flight_rate(n_grains=1000, steps=4000) -> float:
+    params = RunParameters(group_stage=False, domain_length_over_d=4 * n_grains)
+    bed = build_bed(params, np.random.default_rng(0))
+    init = np.zeros((n_grains, 4))
+    init[:, 0] = np.arange(n_grains) * 4 * params.grain_diameter
+    init[:, 1] = 1e3  # far above the bed: drag and gravity only
+    tracker = Tracker(params, bed, clear_water_profile(params), init)
+    tracker.run(10, layout.STAGE_PILOT)
+    started = time.perf_counter()
+    tracker.run(steps, layout.STAGE_PILOT)
+    return n_grains * steps / (time.perf_counter() - started)
+
+
+def group_rate(params, pilot, n_grains, duration) -> tuple[float, dict]:
+    """Particle-steps per second of a group stage of ``n_grains`` at the MPM areal density."""
+    grains_per_area = pilot["grains_per_area"]
+    length_over_d = max(20, round(n_grains / (grains_per_area * params.slice_width) / params.grain_diameter))
+    p = params.replace(domain_length_over_d=length_over_d)
+    rng = np.random.default_rng(1)
+    bed = build_bed(p, rng)
+    state = initial_group_state(p, bed, pilot["tracker"], n_grains, rng)
+    tracker = Tracker(p, bed, clear_water_profile(p), state)
+    tracker.set_launch_sample(pilot["u_out"], pilot["v_out"])
+    tracker.run(tracker.steps_for(0.2), layout.STAGE_GROUP)  # let the initial placement settle
+    steps = tracker.steps_for(duration)
+    started = time.perf_counter()
+    tracker.run(steps, layout.STAGE_GROUP)
+    elapsed = time.perf_counter() - started
+    return n_grains * steps / elapsed, dict(domain_length_over_d=length_over_d,
+                                            grain_collisions=tracker.counter("grain_collisions"),
+                                            bed_contacts=tracker.counter("bed_contacts"))
+
+
+def warm_start_seconds(repeats=3) -> float:
+    times = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(repeats):
+            started = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "saltation.cli", "run", "--quiet", "-o", os.path.join(tmp, "a.nc"),
+                            "--group-stage", "false", "--pilot-max-time", "0.01", "--checkpoint-interval", "0.005"],
+                           check=True)
+            times.append(time.perf_counter() - started)
+    return min(times)
+
+
+def default_run() -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        started = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "saltation.cli", "run", "--quiet", "--bed", "regular", "--shields", "0.23",
+                        "-o", os.path.join(tmp, "run.nc")], check=True)
+        wall = time.perf_counter() - started
+    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return dict(wall_seconds=wall, peak_memory_mb=peak_kib / 1024)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--json", help="also write the figures to this JSON file")
+    parser.add_argument("--duration", type=float, default=2.0, help="simulated seconds per group-stage measurement")
+    args = parser.parse_args()
+
+    compile_kernels()
+    figures: dict = {}
+    figures["free_flight_particle_steps_per_s"] = free_flight_rate()
+    print(f"free flight:                {figures['free_flight_particle_steps_per_s'] / 1e6:8.2f} M particle-steps/s")
+
+    # full group-stage run at τ* = 0.23 on the regular bed, the MPM number of grains on L = 200 d
+    params = RunParameters(bed_model="regular", shields=0.23, group_max_time=args.duration,
+                           group_target_saltations=10**9)
+    result = simulate(params)
+    group = result.group
+    rate = group.tracker.n_grains * group.tracker.steps / group.wall_time
+    figures["group_stage_particle_steps_per_s"] = rate
+    figures["group_stage_grains"] = group.tracker.n_grains
+    print(f"group stage, tau*=0.23, regular, {group.tracker.n_grains} grains: {rate / 1e6:8.2f} M particle-steps/s "
+          f"({group.tracker.counter('grain_collisions')} grain collisions, {group.tracker.counter('bed_contacts')} bed "
+          f"contacts in {group.tracker.time:.1f} s simulated)")
+
+    hops = result.pilot.tracker.hop_records()
+    salt = hops[(hops[:, layout.H_STAGE] == layout.STAGE_PILOT) & (hops[:, layout.H_HEIGHT] >= 0.1 * params.grain_diameter)]
+    pilot = dict(tracker=result.pilot.tracker, grains_per_area=result.grains_per_area,
+                 u_out=salt[:, layout.H_U_OUT], v_out=salt[:, layout.H_V_OUT])
+    costs = {}
+    for n in (100, 500, 2000):
+        rate_n, info = group_rate(params, pilot, n, args.duration)
+        costs[n] = 1e9 / rate_n
+        print(f"group stage N = {n:5d} (L = {info['domain_length_over_d']} d): {costs[n]:7.1f} ns per particle-step "
+              f"({rate_n / 1e6:.2f} M/s, {info['grain_collisions']} grain collisions)")
+    figures["ns_per_particle_step"] = costs
+    figures["cost_ratio_2000_vs_100"] = costs[2000] / costs[100]
+    print(f"cost per particle-step, N = 2000 / N = 100: {figures['cost_ratio_2000_vs_100']:.2f}")
+
+    figures["warm_start_seconds"] = warm_start_seconds()
+    print(f"warm start (whole 'saltation run' process, trivial run): {figures['warm_start_seconds']:.2f} s")
+    figures["default_run"] = default_run()
+    print(f"default run (tau*=0.23, regular, pilot + group): {figures['default_run']['wall_seconds']:.1f} s wall, "
+          f"peak memory {figures['default_run']['peak_memory_mb']:.0f} MB")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(figures, fh, indent=2, default=float)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,112 @@
+# A tiny but complete study for the workflow tests: 2 Shields numbers, 2 seeds, short runs.
+# Every key of config.yaml is present (a --configfile merges over config.yaml anyway).
+archive:
+  name: tiny-study
+  include_runs: false
+physics:
+  grain_diameter: 0.005
+  specific_gravity: 2.6
+  gravity: 9.81
+  kinematic_viscosity: 1.0e-06
+  drag_coefficient_inf: 0.4
+  added_mass_coefficient: 0.5
+  shape_factor_2d: 0.7853981633974483
+  shape_factor_3d: 0.5235987755982988
+  energy_slope: 0.02
+  von_karman: 0.4
+  roughness_over_d: 1.0
+  theoretical_bed_over_d: 0.25
+  critical_shields: 0.047
+  particle_restitution_tangential: 0.8
+  particle_restitution_normal: 0.8
+geometry:
+  domain_length_over_d: 60
+  slice_width_over_d: 1.0
+hops:
+  min_hop_height_over_d: 0.1
+  deposition_speed_factor: 0.05
+  max_contacts_without_saltation: 50
+  launch_speed_over_ustar: 2.0
+bed_models:
+  temporarily_set:
+    bed_restitution_tangential: 0.75
+    bed_restitution_normal: 0.75
+    collision_level_over_d: 0.87
+    virtual_grain_memory: 0.1
+  regular:
+    bed_restitution_tangential: 0.7
+    bed_restitution_normal: 0.4
+  irregular:
+    bed_restitution_tangential: 0.55
+    bed_restitution_normal: 0.4
+    repose_angle_deg: 30.0
+    bed_height_std_over_d: 0.3333333333333333
+numerics:
+  dt: 0.00015
+  pilot_spinup_hops: 10
+  pilot_saltations: 150
+  pilot_max_time: 20.0
+  group_target_saltations: 1500
+  group_max_time: 2.0
+  checkpoint_interval: 0.25
+  convergence_tolerance: 0.01
+  convergence_checkpoints: 3
+  max_grains: 5000
+  height_bin_over_d: 0.05
+  height_max_over_d: 12.0
+  flow_table_points: 4001
+sweep:
+  shields:
+  - 0.15
+  - 0.3
+  seeds: 2
+calibration:
+  shields: 0.23
+  seeds: 2
+  cases:
+  - bed_model: temporarily_set
+    bed_restitution_tangential: 0.7
+    bed_restitution_normal: 0.4
+  - bed_model: regular
+    bed_restitution_tangential: 0.7
+    bed_restitution_normal: 0.4
+  - bed_model: irregular
+    bed_restitution_tangential: 0.7
+    bed_restitution_normal: 0.4
+  - bed_model: irregular
+    bed_restitution_tangential: 0.55
+    bed_restitution_normal: 0.4
+analysis:
+  bed_elevation:
+    beds: 8
+    first_seed: 1001
+    bin_over_d: 0.1
+    range_over_d: 1.5
+  existence_density:
+    low_quantile: 0.01
+    near_bed_band_over_d: 0.1
+  velocity_pdf:
+    min: 0.0
+    max: 1.2
+    bin_width: 0.02
+    mode_smoothing_bins: 1.5
+  claims:
+    min_saltations: 1000
+    similar_relative: 0.1
+    marked_difference_relative: 0.2
+    sharp_drop_ratio: 0.5
+    trend_rank_correlation: 0.7
+    unchanged_relative: 0.1
+figures:
+  dpi: 60
+  fig07_cases:
+  - temporarily_set-e0.70-f0.40
+  - regular-e0.70-f0.40
+  fig08_cases:
+  - regular-e0.70-f0.40
+  - irregular-e0.70-f0.40
+  - irregular-e0.55-f0.40
+  fig13_shields:
+  - 0.15
+  - 0.3
+  height_max_over_d: 6.0
