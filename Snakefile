@@ -1,0 +1,35 @@
+# The study of Gotoh, Watanabe, Tsujimoto & Nakagawa: simulations over bed model x Shields
+# number x seed, datasets, Figures 4-13, the claims report and an archive. See README.md,
+# section "The study pipeline". Everything lives in workflow/; this file only wires it up.
+from snakemake.utils import min_version, validate
+
+min_version("8.0")
+
+
+configfile: "config.yaml"
+
+
+# Fail before any job runs, naming the offending key (see common.smk for the engine-level check).
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/claims.smk"
+include: "workflow/rules/archive.smk"
+
+
+# The default target lives here because Snakemake never takes a default target from an
+# included file. The archive is its own target (`snakemake -j2 archive`).
+rule all:
+    input:
+        list(DATASETS.values()),
+        expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+        "results/claims.md",
+        "results/claims.json",
+        "results/provenance.json",

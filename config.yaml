@@ -1,0 +1,108 @@
+# The study of Gotoh, Watanabe, Tsujimoto & Nakagawa: every parameter of shared/MODEL.md, the
+# sweep and the calibration cases. Validated against workflow/schemas/config.schema.yaml on load.
+# Lengths ending in _over_d are in grain diameters; everything else is SI.
+
+archive:
+  name: gotoh-saltation-study      # results/archive/<name>.tar.gz
+  include_runs: false              # also pack every run's netCDF (large)
+
+physics:                           # MODEL.md §2, Table 1
+  grain_diameter: 0.005
+  specific_gravity: 2.60
+  gravity: 9.81
+  kinematic_viscosity: 1.0e-6
+  drag_coefficient_inf: 0.4
+  added_mass_coefficient: 0.5
+  shape_factor_2d: 0.7853981633974483   # pi/4
+  shape_factor_3d: 0.5235987755982988   # pi/6
+  energy_slope: 0.02
+  von_karman: 0.4
+  roughness_over_d: 1.0
+  theoretical_bed_over_d: 0.25
+  critical_shields: 0.047
+  particle_restitution_tangential: 0.8
+  particle_restitution_normal: 0.8
+
+geometry:                          # MODEL.md §1
+  domain_length_over_d: 200
+  slice_width_over_d: 1.0
+
+hops:                              # MODEL.md §6: saltations, micro-hops, deposition
+  min_hop_height_over_d: 0.1
+  deposition_speed_factor: 0.05
+  max_contacts_without_saltation: 50
+  launch_speed_over_ustar: 2.0
+
+# MODEL.md §5-6: one block per bed model, with its Table-2 coefficients (e tangential, f normal)
+# and the parameters only that model uses. Changing a block reruns only that model's runs.
+bed_models:
+  temporarily_set:
+    bed_restitution_tangential: 0.75
+    bed_restitution_normal: 0.75
+    collision_level_over_d: 0.87
+    virtual_grain_memory: 0.1
+  regular:
+    bed_restitution_tangential: 0.70
+    bed_restitution_normal: 0.40
+  irregular:
+    bed_restitution_tangential: 0.55
+    bed_restitution_normal: 0.40
+    repose_angle_deg: 30.0
+    bed_height_std_over_d: 0.3333333333333333
+
+numerics:                          # MODEL.md §7, §10; chosen for the 15-minute budget (README)
+  dt: 1.5e-4
+  pilot_spinup_hops: 50
+  pilot_saltations: 2000
+  pilot_max_time: 600.0
+  group_target_saltations: 20000
+  group_max_time: 120.0
+  checkpoint_interval: 0.5
+  convergence_tolerance: 0.01
+  convergence_checkpoints: 3
+  max_grains: 5000
+  height_bin_over_d: 0.05
+  height_max_over_d: 12.0
+  flow_table_points: 4001
+
+sweep:                             # Figs. 9-13, Table-2 coefficients
+  shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]
+  seeds: 4                         # seeds 1..n per (bed model, Shields number)
+
+calibration:                       # Figs. 7-8, MODEL.md §5
+  shields: 0.23
+  seeds: 4
+  cases:
+    - {bed_model: temporarily_set, bed_restitution_tangential: 0.70, bed_restitution_normal: 0.40}
+    - {bed_model: regular, bed_restitution_tangential: 0.70, bed_restitution_normal: 0.40}
+    - {bed_model: irregular, bed_restitution_tangential: 0.70, bed_restitution_normal: 0.40}
+    - {bed_model: irregular, bed_restitution_tangential: 0.55, bed_restitution_normal: 0.40}
+
+analysis:
+  bed_elevation:                   # Figs. 4-5
+    beds: 100                      # irregular bed realisations (seeds first_seed...)
+    first_seed: 1001
+    bin_over_d: 0.1
+    range_over_d: 1.5
+  existence_density:               # Figs. 7-8 shape measures
+    low_quantile: 0.01
+    near_bed_band_over_d: 0.1
+  velocity_pdf:                    # Fig. 13, bins of the vertical contact speed in m/s
+    min: 0.0
+    max: 1.2
+    bin_width: 0.02
+    mode_smoothing_bins: 1.5
+  claims:                          # thresholds that turn the paper's words into numbers (README)
+    min_saltations: 20000          # a (bed, tau*) point with fewer saltations over all seeds is flagged
+    similar_relative: 0.10         # "nearly equivalent", "approximately equal", "follows closely"
+    marked_difference_relative: 0.20  # "no marked difference": spread between bed models below this
+    sharp_drop_ratio: 0.5          # near-bed density / peak below this counts as a sharp drop
+    trend_rank_correlation: 0.7    # |Spearman rho| over tau* for "grows", "lowers", "shifts"
+    unchanged_relative: 0.10       # "hardly changes": relative range over tau* below this
+
+figures:
+  dpi: 150
+  fig07_cases: [temporarily_set-e0.70-f0.40, regular-e0.70-f0.40]
+  fig08_cases: [regular-e0.70-f0.40, irregular-e0.70-f0.40, irregular-e0.55-f0.40]
+  fig13_shields: [0.1, 0.23, 0.5]
+  height_max_over_d: 6.0           # top of the existence-density axes

@@ -1,0 +1,61 @@
+# Provenance, the resolved config and the archive to deposit with a paper (`snakemake -j2 archive`).
+ARCHIVE = f"results/archive/{config['archive']['name']}.tar.gz"
+
+
+rule provenance:
+    """What built the results: git describe, package versions, Snakemake, platform, engine hash."""
+    output:
+        "results/provenance.json",
+    params:
+        git=git_describe(),
+        engine=ENGINE_HASH,
+    log:
+        "results/logs/provenance.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    script:
+        "../scripts/provenance.py"
+
+
+rule resolved_config:
+    """The whole config as this workflow used it (after --config / --configfile overrides)."""
+    output:
+        "results/config.resolved.yaml",
+    params:
+        config=config,
+    log:
+        "results/logs/resolved_config.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    script:
+        "../scripts/resolved_config.py"
+
+
+rule build_archive:
+    input:
+        datasets=list(DATASETS.values()),
+        figures=expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+        claims=["results/claims.md", "results/claims.json"],
+        meta=["results/provenance.json", "results/config.resolved.yaml"],
+        runs=(sweep_runs() + calibration_runs()) if config["archive"]["include_runs"] else [],
+    output:
+        ARCHIVE,
+    params:
+        name=config["archive"]["name"],
+    log:
+        "results/logs/archive.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/archive.py"
+
+
+rule archive:
+    input:
+        ARCHIVE,

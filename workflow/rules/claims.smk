@@ -1,0 +1,19 @@
+# The claims of MODEL.md §9, each evaluated from the datasets, honest about what is not reproduced.
+
+
+rule claims:
+    input:
+        **DATASETS,
+    output:
+        md="results/claims.md",
+        json="results/claims.json",
+    params:
+        thresholds=config["analysis"]["claims"],
+    log:
+        "results/logs/claims.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/claims.py"

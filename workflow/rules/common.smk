@@ -1,0 +1,175 @@
+# Shared definitions: the run list, the per-rule slices of the config and the early checks.
+# No rules here; every rule file includes nothing itself and relies on these names.
+import json
+import subprocess
+
+from snakemake.exceptions import WorkflowError
+
+from saltation.parameters import ParameterError, RunParameters
+from saltation.provenance import engine_source_hash
+
+BED_MODELS = ["temporarily_set", "regular", "irregular"]
+SWEEP_CASE = "sweep"
+RUN_PATTERN = "results/runs/{case}/{bed}/tau-{tau}/seed-{seed}.nc"
+COMPILE_FLAG = "results/.numba-cache-warm.flag"
+DATASETS = {
+    "bed_elevation": "results/datasets/bed_elevation.nc",
+    "existence_density": "results/datasets/existence_density_calibration.nc",
+    "saltation_statistics": "results/datasets/saltation_statistics.nc",
+    "velocity_pdfs": "results/datasets/contact_velocity_pdfs.nc",
+}
+FIGURES = {
+    "fig04_bed_elevation": "Fig. 4",
+    "fig05_normal_deviation": "Fig. 5",
+    "fig07_existence_temporarily_regular": "Fig. 7",
+    "fig08_existence_regular_irregular": "Fig. 8",
+    "fig09_contact_velocities": "Fig. 9",
+    "fig10_saltation_length": "Fig. 10",
+    "fig11_saltation_height": "Fig. 11",
+    "fig13_vertical_velocity_pdfs": "Fig. 13",
+}
+
+# The engine is imported, not an input file, so Snakemake cannot see it change: its hash is a
+# param of the simulation rule instead.
+ENGINE_HASH = engine_source_hash()
+
+
+wildcard_constraints:
+    case=r"sweep|calib-e[0-9.]+-f[0-9.]+",
+    bed="|".join(BED_MODELS),
+    tau=r"[0-9.]+",
+    seed=r"[0-9]+",
+
+
+def tau_label(value):
+    return f"{float(value):g}"
+
+
+SWEEP_TAU = {tau_label(t): float(t) for t in config["sweep"]["shields"]}
+SWEEP_SEEDS = list(range(1, int(config["sweep"]["seeds"]) + 1))
+CALIB_TAU = float(config["calibration"]["shields"])
+CALIB_SEEDS = list(range(1, int(config["calibration"]["seeds"]) + 1))
+
+
+def calibration_case_name(entry):
+    return f"calib-e{entry['bed_restitution_tangential']:.2f}-f{entry['bed_restitution_normal']:.2f}"
+
+
+def calibration_id(entry):
+    """Label of one calibration curve: bed and coefficients, e.g. irregular-e0.55-f0.40."""
+    return f"{entry['bed_model']}-e{entry['bed_restitution_tangential']:.2f}-f{entry['bed_restitution_normal']:.2f}"
+
+
+CALIBRATION = {calibration_id(c): c for c in config["calibration"]["cases"]}
+
+
+# --- run parameters --------------------------------------------------------------------------
+# Which config key every engine parameter comes from, so that errors can name it.
+def _engine_key_sources(case, bed, calib_index=None):
+    sources = {"bed_model": "(bed model)", "shields": "sweep.shields", "seed": "sweep.seeds",
+               "labels": "(labels)"}
+    for section in ("physics", "geometry", "hops", "numerics"):
+        for key in config[section]:
+            sources[key] = f"{section}.{key}"
+    for key in config["bed_models"][bed]:
+        sources[key] = f"bed_models.{bed}.{key}"
+    if calib_index is not None:
+        sources["shields"] = "calibration.shields"
+        sources["seed"] = "calibration.seeds"
+        for key in ("bed_restitution_tangential", "bed_restitution_normal"):
+            sources[key] = f"calibration.cases[{calib_index}].{key}"
+    return sources
+
+
+def run_parameters(case, bed, tau, seed):
+    """The flat engine parameters of one run: exactly the config keys this run depends on, so that
+    changing another bed model's coefficient or another Shields number leaves it alone."""
+    values = {}
+    for section in ("physics", "geometry", "hops", "numerics"):
+        values.update(config[section])
+    values.update(config["bed_models"][bed])
+    if case == SWEEP_CASE:
+        shields = SWEEP_TAU[tau]
+    else:
+        matches = [c for c in config["calibration"]["cases"]
+                   if calibration_case_name(c) == case and c["bed_model"] == bed]
+        if not matches or tau != tau_label(CALIB_TAU):
+            raise WorkflowError(f"no calibration case {case} for bed {bed} at tau* = {tau}")
+        values["bed_restitution_tangential"] = float(matches[0]["bed_restitution_tangential"])
+        values["bed_restitution_normal"] = float(matches[0]["bed_restitution_normal"])
+        shields = CALIB_TAU
+    values.update(bed_model=bed, shields=float(shields), seed=int(seed), group_stage=True,
+                  labels={"case": case, "workflow": "gotoh-saltation-study"})
+    return {k: (float(v) if isinstance(v, float) else v) for k, v in values.items()}
+
+
+def sweep_run_path(bed, tau, seed):
+    return RUN_PATTERN.format(case=SWEEP_CASE, bed=bed, tau=tau, seed=seed)
+
+
+def sweep_runs():
+    return [sweep_run_path(b, t, s) for b in BED_MODELS for t in SWEEP_TAU for s in SWEEP_SEEDS]
+
+
+def calibration_runs():
+    return [RUN_PATTERN.format(case=calibration_case_name(c), bed=c["bed_model"], tau=tau_label(CALIB_TAU), seed=s)
+            for c in config["calibration"]["cases"] for s in CALIB_SEEDS]
+
+
+def _check_config():
+    """What a JSON schema cannot say: unique Shields labels and cases, figure selections that
+    exist, and every run's parameters accepted by the engine (ranges that depend on each other,
+    e.g. dt against the flow speed). Raised at parse time, so no job starts."""
+    if len(SWEEP_TAU) != len(config["sweep"]["shields"]):
+        raise WorkflowError("config key 'sweep.shields': two values print the same; make them distinct")
+    ids = [calibration_id(c) for c in config["calibration"]["cases"]]
+    if len(set(ids)) != len(ids):
+        raise WorkflowError(f"config key 'calibration.cases': duplicate case in {ids}")
+    for tau in config["figures"]["fig13_shields"]:
+        if tau_label(tau) not in SWEEP_TAU:
+            raise WorkflowError(f"config key 'figures.fig13_shields': {tau} is not one of sweep.shields {list(SWEEP_TAU)}")
+    for name in ("fig07", "fig08"):
+        for cid in config["figures"][f"{name}_cases"]:
+            if cid not in CALIBRATION:
+                raise WorkflowError(f"config key 'figures.{name}_cases': '{cid}' is not a calibration case; "
+                                    f"known: {sorted(CALIBRATION)}")
+    checks = [(SWEEP_CASE, b, t, SWEEP_SEEDS[0], None) for b in BED_MODELS for t in SWEEP_TAU]
+    checks += [(calibration_case_name(c), c["bed_model"], tau_label(CALIB_TAU), CALIB_SEEDS[0], i)
+               for i, c in enumerate(config["calibration"]["cases"])]
+    for case, bed, tau, seed, index in checks:
+        try:
+            RunParameters.from_dict(run_parameters(case, bed, tau, seed))
+        except ParameterError as err:
+            key = _engine_key_sources(case, bed, index).get(err.name, err.name)
+            raise WorkflowError(f"config key '{key}' (run {case}/{bed}/tau-{tau}): {err}") from None
+
+
+_check_config()
+
+
+# --- slices of the config for the other rules ---------------------------------------------------
+def irregular_bed_slice():
+    keys = ("grain_diameter",)
+    out = {k: float(config["physics"][k]) for k in keys}
+    out["domain_length_over_d"] = float(config["geometry"]["domain_length_over_d"])
+    out.update(config["bed_models"]["irregular"])
+    return out
+
+
+def sweep_layout():
+    return {"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
+            "shields_labels": list(SWEEP_TAU), "seeds": list(SWEEP_SEEDS)}
+
+
+def calibration_layout():
+    return {"shields": CALIB_TAU, "seeds": list(CALIB_SEEDS),
+            "cases": [dict(id=calibration_id(c), case=calibration_case_name(c), **c) for c in config["calibration"]["cases"]]}
+
+
+def git_describe():
+    try:
+        out = subprocess.run(["git", "describe", "--always", "--dirty", "--tags"], cwd=workflow.basedir,
+                             capture_output=True, text=True, timeout=10)
+        return out.stdout.strip() or "not a git checkout"
+    except (OSError, subprocess.SubprocessError):
+        return "git unavailable"

@@ -1,0 +1,146 @@
+# One rule and one script per figure: a change to a figure script reruns only that figure.
+# Every figure is in the Snakemake report (`snakemake --report`) with the caption in workflow/report/.
+
+
+rule fig04_bed_elevation:
+    input:
+        DATASETS["bed_elevation"],
+    output:
+        png=report("results/figures/fig04_bed_elevation.png", caption="../report/fig04_bed_elevation.rst", category="Figures"),
+        pdf="results/figures/fig04_bed_elevation.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi']),
+    log:
+        "results/logs/figures/fig04_bed_elevation.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig04_bed_elevation.py"
+
+
+rule fig05_normal_deviation:
+    input:
+        DATASETS["bed_elevation"],
+    output:
+        png=report("results/figures/fig05_normal_deviation.png", caption="../report/fig05_normal_deviation.rst", category="Figures"),
+        pdf="results/figures/fig05_normal_deviation.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi']),
+    log:
+        "results/logs/figures/fig05_normal_deviation.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig05_normal_deviation.py"
+
+
+rule fig07_existence_temporarily_regular:
+    input:
+        DATASETS["existence_density"],
+    output:
+        png=report("results/figures/fig07_existence_temporarily_regular.png", caption="../report/fig07_existence_temporarily_regular.rst", category="Figures"),
+        pdf="results/figures/fig07_existence_temporarily_regular.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi'], cases=config['figures']['fig07_cases'], height_max_over_d=config['figures']['height_max_over_d']),
+    log:
+        "results/logs/figures/fig07_existence_temporarily_regular.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig07_existence_temporarily_regular.py"
+
+
+rule fig08_existence_regular_irregular:
+    input:
+        DATASETS["existence_density"],
+    output:
+        png=report("results/figures/fig08_existence_regular_irregular.png", caption="../report/fig08_existence_regular_irregular.rst", category="Figures"),
+        pdf="results/figures/fig08_existence_regular_irregular.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi'], cases=config['figures']['fig08_cases'], height_max_over_d=config['figures']['height_max_over_d']),
+    log:
+        "results/logs/figures/fig08_existence_regular_irregular.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig08_existence_regular_irregular.py"
+
+
+rule fig09_contact_velocities:
+    input:
+        DATASETS["saltation_statistics"],
+    output:
+        png=report("results/figures/fig09_contact_velocities.png", caption="../report/fig09_contact_velocities.rst", category="Figures"),
+        pdf="results/figures/fig09_contact_velocities.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi']),
+    log:
+        "results/logs/figures/fig09_contact_velocities.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig09_contact_velocities.py"
+
+
+rule fig10_saltation_length:
+    input:
+        DATASETS["saltation_statistics"],
+    output:
+        png=report("results/figures/fig10_saltation_length.png", caption="../report/fig10_saltation_length.rst", category="Figures"),
+        pdf="results/figures/fig10_saltation_length.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi']),
+    log:
+        "results/logs/figures/fig10_saltation_length.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig10_saltation_length.py"
+
+
+rule fig11_saltation_height:
+    input:
+        DATASETS["saltation_statistics"],
+    output:
+        png=report("results/figures/fig11_saltation_height.png", caption="../report/fig11_saltation_height.rst", category="Figures"),
+        pdf="results/figures/fig11_saltation_height.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi']),
+    log:
+        "results/logs/figures/fig11_saltation_height.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig11_saltation_height.py"
+
+
+rule fig13_vertical_velocity_pdfs:
+    input:
+        DATASETS["velocity_pdfs"],
+    output:
+        png=report("results/figures/fig13_vertical_velocity_pdfs.png", caption="../report/fig13_vertical_velocity_pdfs.rst", category="Figures"),
+        pdf="results/figures/fig13_vertical_velocity_pdfs.pdf",
+    params:
+        figure=dict(dpi=config['figures']['dpi'], shields=[float(t) for t in config['figures']['fig13_shields']]),
+    log:
+        "results/logs/figures/fig13_vertical_velocity_pdfs.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig13_vertical_velocity_pdfs.py"

@@ -1,0 +1,40 @@
+# One simulation job per (case, bed model, Shields number, seed): results/runs/<case>/<bed>/tau-<t>/seed-<s>.nc
+
+
+rule compile_engine:
+    """Compile the numba kernels into their on-disk cache once, so that the parallel simulation
+    jobs load them instead of each compiling (and racing on) the cache."""
+    output:
+        touch(COMPILE_FLAG),
+    params:
+        engine=ENGINE_HASH,
+    log:
+        "results/logs/compile_engine.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=15,
+    script:
+        "../scripts/compile_engine.py"
+
+
+rule simulate:
+    input:
+        # ancient: a re-warmed cache alone must not rerun finished simulations; an engine change
+        # reruns them through params.engine.
+        compiled=ancient(COMPILE_FLAG),
+    output:
+        RUN_PATTERN,
+    params:
+        run=lambda w: run_parameters(w.case, w.bed, w.tau, w.seed),
+        engine=ENGINE_HASH,
+    log:
+        "results/logs/simulate/{case}/{bed}/tau-{tau}/seed-{seed}.log",
+    benchmark:
+        "results/benchmarks/simulate/{case}/{bed}/tau-{tau}/seed-{seed}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    script:
+        "../scripts/simulate.py"

@@ -1,0 +1,36 @@
+"""Fig. 9: mean velocity components just before (in) and just after (out) a bed contact, against tau*.
+
+Impact ("in") = the velocity just before the landing contact of a saltation, rebound ("out") = just
+after its take-off contact, both averaged over group-stage saltations, in units of u*.
+"""
+import xarray as xr
+
+import studylib
+from sweep_plot import errorbar_series
+
+studylib.redirect_log(snakemake)
+plt = studylib.setup_matplotlib()
+opts = snakemake.params.figure
+with xr.open_dataset(snakemake.input[0]) as ds:
+    ds = ds.load()
+ustar = ds["friction_velocity"]
+for name in ("impact_velocity_u", "impact_velocity_v", "rebound_velocity_u", "rebound_velocity_v"):
+    sign = -1.0 if name == "impact_velocity_v" else 1.0
+    ds[name] = sign * ds[name] / ustar
+    ds[name + "_se"] = ds[name + "_se"] / ustar
+fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.6))
+for ax, comp, ylabel in ((axes[0], "u", r"horizontal $u_g / u_*$"), (axes[1], "v", r"vertical $|v_g| / u_*$")):
+    for k, bed in enumerate(ds["bed_model"].values):
+        errorbar_series(ax, ds, f"impact_velocity_{comp}", 1.0, bed, filled=False, offset=-0.01 * (k - 1),
+                        label=f"{studylib.BED_LABELS[bed]}, in")
+        errorbar_series(ax, ds, f"rebound_velocity_{comp}", 1.0, bed, filled=True, offset=0.01 * (k - 1),
+                        label=f"{studylib.BED_LABELS[bed]}, out")
+    ax.set_xlabel(r"Shields number $\tau_*$")
+    ax.set_ylabel(ylabel)
+axes[0].set_title("(a) horizontal component")
+axes[1].set_title("(b) vertical component")
+axes[1].legend(fontsize=6.5, ncol=2)
+fig.suptitle("Fig. 9  Grain velocity just before (in, open) and after (out, filled) a bed contact", fontsize=9)
+studylib.figure_note(fig, "means over group-stage saltations; error bars: seed-to-seed standard error")
+fig.tight_layout()
+studylib.save_figure(fig, snakemake.output.png, snakemake.output.pdf, opts["dpi"])

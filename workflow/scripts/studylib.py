@@ -1,0 +1,153 @@
+"""Helpers shared by the workflow scripts: logging, atomic output, seed statistics, provenance,
+and the common look of the figures.
+
+Snakemake does not track this module; a change here that should redo outputs needs
+`snakemake --forcerun <rule>` (the README says so).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime as _dt
+import importlib.metadata
+import json
+import os
+import platform
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+STAGE_GROUP = 2  # hop_stage code of the group stage (0 spin-up, 1 pilot, 2 group)
+BED_LABELS = {"temporarily_set": "temporarily set", "regular": "regular", "irregular": "irregular"}
+BED_STYLE = {  # one colour and marker per bed model in every figure
+    "temporarily_set": dict(color="#1b9e77", marker="o"),
+    "regular": dict(color="#d95f02", marker="s"),
+    "irregular": dict(color="#7570b3", marker="^"),
+}
+
+
+def redirect_log(snakemake):
+    log = open(snakemake.log[0], "w", buffering=1)
+    sys.stdout = sys.stderr = log
+    return log
+
+
+# --- atomic output ---------------------------------------------------------------------------
+@contextlib.contextmanager
+def atomic_path(path, suffix=""):
+    """Yield a temporary path next to `path` and rename it over `path` only on success, so an
+    interrupted job never leaves a half-written file that looks finished."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        yield tmp
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_dataset(ds, path):
+    from saltation.output.netcdf import write_netcdf
+
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    write_netcdf(ds, path)
+
+
+def write_text(path, text):
+    with atomic_path(path) as tmp:
+        Path(tmp).write_text(text)
+
+
+def save_figure(fig, png, pdf, dpi):
+    # No creation date in the PDF, so that an unchanged figure is byte-identical between runs.
+    for target, kw in ((png, dict(dpi=dpi)), (pdf, dict(metadata={"CreationDate": None}))):
+        with atomic_path(target) as tmp:
+            fig.savefig(tmp, format=Path(target).suffix[1:], bbox_inches="tight", **kw)
+
+
+# --- statistics ------------------------------------------------------------------------------
+def seed_mean_se(values, axis=-1):
+    """Mean over seeds, its standard error (sample std / sqrt(n), ddof=1) and the number of seeds
+    with a finite value. NaN where no seed (mean) or fewer than two seeds (SE) have a value, so
+    runs without saltations do not poison the others."""
+    values = np.asarray(values, dtype=float)
+    n = np.sum(np.isfinite(values), axis=axis)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        total = np.nansum(values, axis=axis)
+        mean = np.where(n > 0, total / np.maximum(n, 1), np.nan)
+        dev = np.where(np.isfinite(values), values - np.expand_dims(mean, axis), 0.0)
+        var = np.sum(dev * dev, axis=axis) / np.maximum(n - 1, 1)
+        se = np.where(n > 1, np.sqrt(var / np.maximum(n, 1)), np.nan)
+    return mean, se, n
+
+
+def group_saltation_mask(ds):
+    """Hops of the group stage that are saltations (height >= h_min): the sample of the figures."""
+    return (ds["hop_stage"].values == STAGE_GROUP) & (ds["is_saltation"].values == 1)
+
+
+# --- provenance ------------------------------------------------------------------------------
+def package_versions():
+    from saltation.provenance import package_versions as engine_packages
+
+    versions = dict(engine_packages())
+    for name in ("snakemake", "matplotlib", "saltation"):
+        try:
+            versions[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+def provenance_attrs(snakemake, title, summary, engine_hashes=()):
+    """CF/ACDD global attributes plus what made the file: rule, config slice (the rule's params),
+    engine hashes of the runs it reads, package versions."""
+    now = _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
+    hashes = sorted(set(engine_hashes))
+    params = {k: _plain(v) for k, v in snakemake.params.items()}
+    return {
+        "Conventions": "CF-1.10, ACDD-1.3",
+        "title": title,
+        "summary": summary,
+        "source": "saltation study pipeline (Snakemake), engine source sha256 " + (", ".join(hashes) or "n/a"),
+        "history": f"{now} rule {snakemake.rule} from {len(snakemake.input)} input file(s)",
+        "date_created": now,
+        "references": "Gotoh, Watanabe, Tsujimoto & Nakagawa, Effect of the geometric arrangement of bed material on bedload motion",
+        "workflow_rule": snakemake.rule,
+        "engine_source_hash": ", ".join(hashes) if hashes else "n/a",
+        "package_versions": json.dumps(package_versions(), sort_keys=True),
+        "platform": platform.platform(),
+        "config_slice": json.dumps(params, sort_keys=True),
+    }
+
+
+def _plain(value):
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+# --- figures ---------------------------------------------------------------------------------
+def setup_matplotlib():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"figure.dpi": 100, "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
+                         "legend.frameon": False})
+    return plt
+
+
+def figure_note(fig, text):
+    fig.text(0.01, 0.005, text, fontsize=6.5, color="0.35", ha="left", va="bottom")
