@@ -1,7 +1,15 @@
 # Shared definitions: the run list, the per-rule slices of the config and the early checks.
 # No rules here; every rule file includes nothing itself and relies on these names.
 import json
+import os
 import subprocess
+import sys
+
+# Before anything imports numba (the simulation jobs run in this process, see simulation_job.py):
+# two jobs share two cores, so none may start a thread pool of its own.
+os.environ["NUMBA_NUM_THREADS"] = "1"
+sys.path.insert(0, os.path.join(workflow.basedir, "workflow", "scripts"))
+import simulation_job  # noqa: E402
 
 from snakemake.exceptions import WorkflowError
 
@@ -149,11 +157,13 @@ _check_config()
 
 # --- slices of the config for the other rules ---------------------------------------------------
 def irregular_bed_slice():
-    keys = ("grain_diameter",)
-    out = {k: float(config["physics"][k]) for k in keys}
-    out["domain_length_over_d"] = float(config["geometry"]["domain_length_over_d"])
-    out.update(config["bed_models"]["irregular"])
-    return out
+    """What the irregular bed's geometry depends on (not e, f: a coefficient change must not
+    redo Figs. 4-5)."""
+    irregular = config["bed_models"]["irregular"]
+    return {"grain_diameter": float(config["physics"]["grain_diameter"]),
+            "domain_length_over_d": float(config["geometry"]["domain_length_over_d"]),
+            "repose_angle_deg": float(irregular["repose_angle_deg"]),
+            "bed_height_std_over_d": float(irregular["bed_height_std_over_d"])}
 
 
 def sweep_layout():

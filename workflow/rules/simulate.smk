@@ -36,5 +36,5 @@ rule simulate:
     resources:
         mem_mb=1500,
         runtime=30,
-    script:
-        "../scripts/simulate.py"
+    run:
+        simulation_job.run_job(params.run, params.engine, output[0], log[0])

@@ -1,0 +1,304 @@
+"""The study pipeline end to end on a tiny configuration, then dry runs that prove which jobs each
+kind of change reruns (bed coefficient, new Shields number, figure code, engine source).
+
+The workflow runs in a temporary copy of the repository's workflow files, so the checkout's own
+results/ is never touched. One full run (about a minute on 2 cores) serves every test here.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tarfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+TINY = REPO / "tests" / "workflow_config" / "tiny.yaml"
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+FIGURES = ["fig04_bed_elevation", "fig05_normal_deviation", "fig07_existence_temporarily_regular",
+           "fig08_existence_regular_irregular", "fig09_contact_velocities", "fig10_saltation_length",
+           "fig11_saltation_height", "fig13_vertical_velocity_pdfs"]
+BEDS = ["temporarily_set", "regular", "irregular"]
+
+
+def copy_workflow(target: Path) -> Path:
+    target.mkdir(parents=True, exist_ok=True)
+    shutil.copy(REPO / "Snakefile", target)
+    shutil.copy(REPO / "config.yaml", target)
+    shutil.copytree(REPO / "workflow", target / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(REPO / "profiles", target / "profiles")
+    return target
+
+
+def snakemake(workdir: Path, *args: str, env: dict | None = None, check: bool = True) -> subprocess.CompletedProcess:
+    run_env = dict(os.environ, **(env or {}))
+    proc = subprocess.run(SNAKEMAKE + list(args), cwd=workdir, capture_output=True, text=True, env=run_env, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}")
+    return proc
+
+
+def planned_jobs(workdir: Path, *args: str, env: dict | None = None) -> dict[str, list[str]]:
+    """rule -> outputs of the jobs a dry run would execute."""
+    proc = snakemake(workdir, "-n", *args, env=env)
+    text = proc.stdout + proc.stderr
+    jobs: dict[str, list[str]] = {}
+    for block in re.split(r"\n\s*\n|\n(?=\[)", text):
+        m = re.search(r"^(?:local)?rule (\w+):", block, re.M)
+        if not m:
+            continue
+        out = re.search(r"^\s+output: (.*)$", block, re.M)
+        jobs.setdefault(m.group(1), []).append(out.group(1) if out else "")
+    return jobs
+
+
+def variant(workdir: Path, name: str, change) -> str:
+    """A config file: the tiny config with one change applied; returns its path."""
+    cfg = yaml.safe_load(TINY.read_text())
+    change(cfg)
+    path = workdir / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    workdir = copy_workflow(tmp_path_factory.mktemp("study"))
+    shutil.copy(TINY, workdir / "tiny.yaml")
+    snakemake(workdir, "-j2", "--configfile", "tiny.yaml")
+    return workdir
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    return yaml.safe_load(TINY.read_text())
+
+
+# --- the run itself --------------------------------------------------------------------------
+def test_every_run_file_exists(study, tiny):
+    taus = [f"{t:g}" for t in tiny["sweep"]["shields"]]
+    for bed in BEDS:
+        for tau in taus:
+            for seed in range(1, tiny["sweep"]["seeds"] + 1):
+                path = study / f"results/runs/sweep/{bed}/tau-{tau}/seed-{seed}.nc"
+                assert path.stat().st_size > 0
+                assert (study / f"results/logs/simulate/sweep/{bed}/tau-{tau}/seed-{seed}.log").exists()
+                assert (study / f"results/benchmarks/simulate/sweep/{bed}/tau-{tau}/seed-{seed}.tsv").exists()
+    calib = sorted(p.relative_to(study / "results/runs").as_posix()
+                   for p in (study / "results/runs").glob("calib-*/*/tau-0.23/seed-*.nc"))
+    assert len(calib) == len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
+    assert "calib-e0.55-f0.40/irregular/tau-0.23/seed-1.nc" in calib
+
+
+def test_run_files_carry_their_parameters(study):
+    with xr.open_dataset(study / "results/runs/calib-e0.70-f0.40/temporarily_set/tau-0.23/seed-2.nc") as ds:
+        assert float(ds.attrs["param_bed_restitution_tangential"]) == 0.7
+        assert float(ds.attrs["param_bed_restitution_normal"]) == 0.4
+        assert ds.attrs["label_case"] == "calib-e0.70-f0.40"
+        assert int(ds["seed"]) == 2
+    with xr.open_dataset(study / "results/runs/sweep/irregular/tau-0.3/seed-1.nc") as ds:
+        assert float(ds.attrs["param_bed_restitution_tangential"]) == 0.55
+        assert float(ds.attrs["param_shields"]) == 0.3
+
+
+def test_saltation_statistics_dataset(study, tiny):
+    with xr.open_dataset(study / "results/datasets/saltation_statistics.nc") as ds:
+        assert list(ds["bed_model"].values) == BEDS
+        np.testing.assert_allclose(ds["shields"].values, tiny["sweep"]["shields"])
+        assert list(ds["flow"].values) == ["clear_water"]
+        for name in ("saltation_length", "saltation_height", "impact_velocity_u", "impact_velocity_v",
+                     "rebound_velocity_u", "rebound_velocity_v"):
+            assert ds[name].dims == ("flow", "bed_model", "shields")
+            assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
+            assert np.isfinite(ds[name]).all()
+            se = ds[name + "_se"].values
+            assert np.isfinite(se).all() and (se >= 0).all()
+            assert ds[name + "_per_seed"].shape == (3, len(tiny["sweep"]["shields"]), tiny["sweep"]["seeds"])
+            mean_of_seeds = ds[name + "_per_seed"].mean("seed").values
+            np.testing.assert_allclose(ds[name].values[0], mean_of_seeds)
+        assert (ds["saltation_length"] > 0).all() and (ds["saltation_height"] > 0).all()
+        assert (ds["impact_velocity_v"] < 0).all() and (ds["rebound_velocity_v"] > 0).all()
+        assert ds.attrs["Conventions"].startswith("CF-")
+        assert len(ds.attrs["engine_source_hash"]) == 64
+        assert "numpy" in json.loads(ds.attrs["package_versions"])
+        assert json.loads(ds.attrs["config_slice"])["layout"]["seeds"] == [1, 2]
+
+
+def test_velocity_pdf_dataset(study):
+    with xr.open_dataset(study / "results/datasets/contact_velocity_pdfs.nc") as ds:
+        assert ds["pdf"].dims == ("flow", "bed_model", "shields", "contact", "vertical_speed")
+        assert list(ds["contact"].values) == ["impact", "rebound"]
+        width = float(ds["vertical_speed"].attrs["bin_width"])
+        integral = ds["pdf_pooled"].sum("vertical_speed") * width
+        inside = 1 - ds["fraction_outside_bins"].max("seed")
+        np.testing.assert_allclose(integral.values[0], inside.values, atol=1e-9)
+        per_seed = ds["n_contacts_per_seed"].sum("seed").values
+        np.testing.assert_array_equal(ds["n_contacts"].values[0], per_seed)
+        assert (ds["n_contacts"] > 0).all()
+        assert ds["pdf"].attrs["units"] == "s m-1"
+
+
+def test_existence_density_dataset(study, tiny):
+    with xr.open_dataset(study / "results/datasets/existence_density_calibration.nc") as ds:
+        assert ds.sizes["calibration_case"] == len(tiny["calibration"]["cases"])
+        assert list(ds["bed_model"].values) == [c["bed_model"] for c in tiny["calibration"]["cases"]]
+        width = float(ds["height"].attrs["bin_width"])
+        total = (ds["existence_density_per_seed"] * width).sum("height")
+        below = ds["time_fraction_below_bins"] + ds["time_fraction_above_bins"]
+        assert np.all(np.abs(total.values - 1) <= below.values + 1e-6)
+        assert np.isfinite(ds["centroid"]).all() and np.isfinite(ds["centroid_se"]).all()
+        assert (ds["centroid"] > 0).all()
+
+
+def test_bed_elevation_dataset(study, tiny):
+    with xr.open_dataset(study / "results/datasets/bed_elevation.nc") as ds:
+        assert ds.sizes["bed_sample"] == tiny["analysis"]["bed_elevation"]["beds"]
+        width = float(ds["elevation"].attrs["bin_width"])
+        np.testing.assert_allclose((ds["elevation_density"] * width).sum(), 1 - ds["fraction_outside_bins"].mean(), atol=1e-9)
+        d = tiny["physics"]["grain_diameter"]
+        assert 0.15 * d < float(ds["elevation_std"]) < 0.4 * d
+        assert ds["deviation_from_normal"].attrs["units"] == "m-1"
+
+
+def test_every_figure_exists_and_is_not_empty(study):
+    for fig in FIGURES:
+        for ext in ("png", "pdf"):
+            path = study / f"results/figures/{fig}.{ext}"
+            assert path.stat().st_size > 5000, path
+        assert (study / f"results/figures/{fig}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (study / f"results/figures/{fig}.pdf").read_bytes()[:5] == b"%PDF-"
+
+
+def test_claims_report_covers_every_claim(study):
+    report = json.loads((study / "results/claims.json").read_text())
+    assert [c["id"] for c in report["claims"]] == [1, 2, 3, 4, 5, 6, 7]
+    for c in report["claims"]:
+        assert c["verdict"] in ("reproduced", "partly reproduced", "not reproduced")
+        assert c["checks"] and all("numbers" in k and isinstance(k["passed"], bool) for k in c["checks"])
+        n_pass = sum(k["passed"] for k in c["checks"])
+        expected = "reproduced" if n_pass == len(c["checks"]) else "not reproduced" if n_pass == 0 else "partly reproduced"
+        assert c["verdict"] == expected
+    md = (study / "results/claims.md").read_text()
+    for k in range(1, 8):
+        assert f"## Claim {k} " in md
+    assert "low-Shields regime" in md and "Contacts behind each PDF" in md
+
+
+def test_nothing_to_do_after_a_complete_run(study):
+    jobs = planned_jobs(study, "--configfile", "tiny.yaml")
+    assert jobs == {}, jobs
+
+
+def test_report_has_every_figure(study):
+    snakemake(study, "--configfile", "tiny.yaml", "--report", "results/report.html")
+    html = (study / "results/report.html").read_text(errors="replace")
+    assert len(html) > 10000
+    for fig in FIGURES:
+        assert fig in html
+
+
+def test_archive(study):
+    snakemake(study, "-j2", "--configfile", "tiny.yaml", "archive")
+    name = yaml.safe_load(TINY.read_text())["archive"]["name"]
+    path = study / f"results/archive/{name}.tar.gz"
+    with tarfile.open(path) as tar:
+        names = tar.getnames()
+        members = {n.split("/", 1)[1]: tar.extractfile(n).read() for n in names if tar.getmember(n).isfile()}
+    assert all(n.startswith(name + "/") for n in names)
+    for required in ("SHA256SUMS", "claims.md", "claims.json", "provenance.json", "config.resolved.yaml",
+                     "datasets/saltation_statistics.nc", "datasets/bed_elevation.nc"):
+        assert required in members, required
+    for fig in FIGURES:
+        assert f"figures/{fig}.png" in members and f"figures/{fig}.pdf" in members
+    sums = [line.split("  ", 1) for line in members["SHA256SUMS"].decode().splitlines()]
+    assert len(sums) >= 4 + 2 * len(FIGURES) + 4
+    for digest, rel in sums:
+        assert hashlib.sha256(members[rel]).hexdigest() == digest, rel
+    prov = json.loads(members["provenance.json"])
+    for key in ("git_describe", "package_versions", "platform", "engine_source_hash"):
+        assert prov[key]
+    assert prov["package_versions"]["snakemake"] != "not installed"
+    resolved = yaml.safe_load(members["config.resolved.yaml"])
+    assert resolved["sweep"] == yaml.safe_load(TINY.read_text())["sweep"]
+
+
+# --- what reruns after each kind of change ------------------------------------------------------
+def simulate_outputs(jobs):
+    return sorted(jobs.get("simulate", []))
+
+
+def test_bed_coefficient_change_reruns_only_that_bed(study, tiny):
+    cfg = variant(study, "irregular_e", lambda c: c["bed_models"]["irregular"].update(bed_restitution_tangential=0.5))
+    jobs = planned_jobs(study, "--configfile", cfg)
+    sims = simulate_outputs(jobs)
+    assert len(sims) == len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"]
+    assert all(s.startswith("results/runs/sweep/irregular/") for s in sims), sims
+    # the calibration runs set their own (e, f); the bed geometry does not depend on e
+    assert "existence_density" not in jobs and "bed_elevation" not in jobs
+    assert {"saltation_statistics", "velocity_pdfs", "fig10_saltation_length", "fig13_vertical_velocity_pdfs",
+            "claims"} <= set(jobs)
+    for fig in ("fig04_bed_elevation", "fig05_normal_deviation", "fig07_existence_temporarily_regular",
+                "fig08_existence_regular_irregular"):
+        assert fig not in jobs
+
+
+def test_bed_geometry_change_reruns_the_irregular_runs_and_figs_4_5(study, tiny):
+    cfg = variant(study, "repose", lambda c: c["bed_models"]["irregular"].update(repose_angle_deg=28.0))
+    jobs = planned_jobs(study, "--configfile", cfg)
+    sims = simulate_outputs(jobs)
+    assert sims and all("/irregular/" in s for s in sims)
+    n_calib_irregular = sum(c["bed_model"] == "irregular" for c in tiny["calibration"]["cases"])
+    assert len(sims) == (len(tiny["sweep"]["shields"]) + n_calib_irregular) * tiny["sweep"]["seeds"]
+    assert {"bed_elevation", "fig04_bed_elevation", "fig05_normal_deviation", "existence_density"} <= set(jobs)
+
+
+def test_new_shields_number_adds_only_its_jobs(study, tiny):
+    cfg = variant(study, "more_tau", lambda c: c["sweep"]["shields"].append(0.2))
+    jobs = planned_jobs(study, "--configfile", cfg)
+    sims = simulate_outputs(jobs)
+    expected = sorted(f"results/runs/sweep/{b}/tau-0.2/seed-{s}.nc" for b in BEDS
+                      for s in range(1, tiny["sweep"]["seeds"] + 1))
+    assert sims == expected
+    assert "existence_density" not in jobs and "bed_elevation" not in jobs
+
+
+def test_figure_code_change_reruns_only_that_figure(study):
+    script = study / "workflow/scripts/fig10_saltation_length.py"
+    original = script.read_text()
+    try:
+        script.write_text(original + "\n# a change to the figure code\n")
+        jobs = planned_jobs(study, "--configfile", "tiny.yaml")
+    finally:
+        script.write_text(original)
+    assert set(jobs) - {"all"} == {"fig10_saltation_length"}, jobs
+
+
+def test_figure_option_change_reruns_only_figures(study):
+    cfg = variant(study, "dpi", lambda c: c["figures"].update(dpi=72))
+    jobs = planned_jobs(study, "--configfile", cfg)
+    assert set(jobs) - {"all"} == {f for f in FIGURES}, jobs
+
+
+def test_engine_change_reruns_every_simulation(study, tiny, tmp_path):
+    import saltation
+
+    # A copy of the engine with one comment more, found first on the path: its source hash differs.
+    engine = tmp_path / "engine"
+    shutil.copytree(Path(saltation.__file__).parent, engine / "saltation", ignore=shutil.ignore_patterns("__pycache__"))
+    with open(engine / "saltation" / "simulation.py", "a") as fh:
+        fh.write("\n# an engine change\n")
+    env = {"PYTHONPATH": str(engine) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    jobs = planned_jobs(study, "--configfile", "tiny.yaml", env=env)
+    n_runs = 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"] + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
+    assert len(simulate_outputs(jobs)) == n_runs
+    assert "compile_engine" in jobs and "bed_elevation" in jobs

@@ -1,0 +1,88 @@
+"""A wrong config stops the workflow before any job runs, with a message that names the key."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture()
+def workdir(tmp_path):
+    shutil.copy(REPO / "Snakefile", tmp_path)
+    shutil.copy(REPO / "config.yaml", tmp_path)
+    shutil.copytree(REPO / "workflow", tmp_path / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
+    return tmp_path
+
+
+def run_with(workdir: Path, change) -> subprocess.CompletedProcess:
+    cfg = yaml.safe_load((REPO / "config.yaml").read_text())
+    change(cfg)
+    (workdir / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
+    # -j1, not -n: if validation let the config through, jobs would really start.
+    return subprocess.run([sys.executable, "-m", "snakemake", "-j1", "results/.numba-cache-warm.flag"], cwd=workdir,
+                          capture_output=True, text=True, timeout=300, env=dict(os.environ))
+
+
+def assert_rejected(proc, workdir, *fragments):
+    text = proc.stdout + proc.stderr
+    assert proc.returncode != 0, text
+    for fragment in fragments:
+        assert fragment in text, f"{fragment!r} not in:\n{text[-3000:]}"
+    assert not (workdir / "results").exists(), "a job ran despite the bad config"
+
+
+def test_the_default_config_is_valid(workdir):
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "-q"], cwd=workdir, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_misspelled_top_level_key(workdir):
+    assert_rejected(run_with(workdir, lambda c: c.update(sweeps=c["sweep"])), workdir, "'sweeps' was unexpected")
+
+
+def test_misspelled_nested_key(workdir):
+    def change(c):
+        c["numerics"]["group_target_saltation"] = c["numerics"].pop("group_target_saltations")
+    assert_rejected(run_with(workdir, change), workdir, "'group_target_saltation' was unexpected", "['numerics']")
+
+
+def test_missing_key(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["bed_models"]["regular"].pop("bed_restitution_normal")), workdir,
+                    "'bed_restitution_normal' is a required property", "['regular']")
+
+
+def test_wrong_type(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["sweep"].update(seeds="three")), workdir,
+                    "'three' is not of type 'integer'", "['sweep']['seeds']")
+
+
+def test_out_of_range(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["bed_models"]["irregular"].update(bed_restitution_tangential=1.2)),
+                    workdir, "greater than the maximum", "['irregular']['bed_restitution_tangential']")
+
+
+def test_shields_at_or_below_critical(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["sweep"]["shields"].append(0.04)), workdir,
+                    "config key 'sweep.shields'", "critical")
+
+
+def test_time_step_too_large_for_the_flow(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["numerics"].update(dt=0.01)), workdir, "config key 'numerics.dt'")
+
+
+def test_unknown_figure_selection(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["figures"].update(fig13_shields=[0.7])), workdir,
+                    "config key 'figures.fig13_shields'")
+
+
+def test_unknown_calibration_case_in_a_figure(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["figures"].update(fig07_cases=["regular-e0.90-f0.40"])), workdir,
+                    "config key 'figures.fig07_cases'")
