@@ -41,6 +41,7 @@ class RunParameters:
     shields: float = 0.23
     seed: int = 1
     group_stage: bool = True
+    mixed_flow: bool = False
     # --- physics (MODEL.md §2) -------------------------------------------------------------
     grain_diameter: float = 0.005
     specific_gravity: float = 2.60
@@ -86,6 +87,11 @@ class RunParameters:
     height_bin_over_d: float = 0.05
     height_max_over_d: float = 12.0
     flow_table_points: int = 4001
+    # --- mixed flow (MODEL.md §8) --------------------------------------------------------------
+    fluid_density: float = 1000.0
+    coupling_relaxation: float = 0.5
+    coupling_tolerance: float = 0.02
+    coupling_max_iterations: int = 8
     # Extra keys a caller attached (e.g. the workflow's case name); recorded, never used.
     labels: Mapping[str, str] = field(default_factory=dict)
 
@@ -123,6 +129,7 @@ class RunParameters:
             "slice_width_over_d", "collision_level_over_d", "bed_height_std_over_d", "dt",
             "pilot_max_time", "group_max_time", "checkpoint_interval", "convergence_tolerance",
             "height_bin_over_d", "height_max_over_d", "deposition_speed_factor", "launch_speed_over_ustar",
+            "fluid_density", "coupling_tolerance",
         ]
         for name in strictly_positive:
             value = getattr(self, name)
@@ -152,6 +159,10 @@ class RunParameters:
             value = getattr(self, name)
             if value < 1:
                 raise ParameterError(name, f"must be a whole number >= 1, got {value}")
+        if not (0 < self.coupling_relaxation <= 1):
+            raise ParameterError("coupling_relaxation", f"must be in (0, 1], got {self.coupling_relaxation}")
+        if self.coupling_max_iterations < 1:
+            raise ParameterError("coupling_max_iterations", f"must be a whole number >= 1, got {self.coupling_max_iterations}")
         if self.flow_table_points < 100:
             raise ParameterError("flow_table_points", f"must be >= 100, got {self.flow_table_points}")
         if self.seed < 0:
@@ -272,6 +283,7 @@ PARAMETER_DOCS = {
     "shields": ("1", "Shields number tau* = u*^2 / (R g d)"),
     "seed": ("1", "random seed (bed, placement, virtual grains, re-entrainment)"),
     "group_stage": ("", "run the group stage after the pilot stage (needs shields > critical_shields)"),
+    "mixed_flow": ("", "couple grains and flow (PSI-cell mixed flow, MODEL.md §8) instead of the clear-water log law"),
     "grain_diameter": ("m", "grain diameter d"),
     "specific_gravity": ("1", "specific gravity s of the grains"),
     "gravity": ("m s-2", "gravitational acceleration g"),
@@ -312,5 +324,9 @@ PARAMETER_DOCS = {
     "height_bin_over_d": ("d", "bin width of the existence density"),
     "height_max_over_d": ("d", "top of the existence-density bins"),
     "flow_table_points": ("1", "points of the tabulated flow profile"),
+    "fluid_density": ("kg m-3", "density of water (the particle drag per unit volume of the mixed flow)"),
+    "coupling_relaxation": ("1", "under-relaxation of the mixed-flow velocity profile per iteration"),
+    "coupling_tolerance": ("u*", "largest change of U(y) between iterations at which the coupling has converged"),
+    "coupling_max_iterations": ("1", "iteration limit of the flow-particle coupling"),
     "labels": ("", "free-form labels recorded in the output"),
 }

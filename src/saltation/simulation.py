@@ -56,13 +56,24 @@ def saltation_mask(hops: np.ndarray, params) -> np.ndarray:
 
 def run_simulation(params: RunParameters, flow: FlowProfile | None = None,
                    progress: ProgressCallback | None = None) -> "xarray.Dataset":
+    """One run as an xarray Dataset: clear water, or the coupled mixed flow when
+    ``params.mixed_flow`` is set (then ``flow`` must be None)."""
     from .output.dataset import build_dataset
 
+    if params.mixed_flow:
+        if flow is not None:
+            raise ValueError("a mixed-flow run computes its own flow")
+        from .coupling import run_coupled
+        from .output.dataset import build_coupled_dataset
+
+        return build_coupled_dataset(run_coupled(params, progress))
     return build_dataset(simulate(params, flow, progress))
 
 
 def simulate(params: RunParameters, flow: FlowProfile | None = None,
-             progress: ProgressCallback | None = None) -> SimulationResult:
+             progress: ProgressCallback | None = None, n_grains: int | None = None) -> SimulationResult:
+    """Pilot and group stage in ``flow`` (default: the clear-water log law). ``n_grains`` overrides
+    the Meyer-Peter & Müller number of grains of the group stage (the coupling keeps it fixed)."""
     started = wallclock.perf_counter()
     rng = np.random.default_rng(params.seed)
     seed_engine(int(rng.integers(0, 2**31 - 1)))
@@ -71,6 +82,7 @@ def simulate(params: RunParameters, flow: FlowProfile | None = None,
     pilot = run_pilot(params, bed, flow, rng, progress)
     group = None
     grains_per_area = float("nan")
+    forced_n_grains = n_grains
     n_grains = 1
     if params.group_stage:
         u_p = pilot.tracker.mean_particle_velocity()
@@ -81,6 +93,8 @@ def simulate(params: RunParameters, flow: FlowProfile | None = None,
                                                params.submerged_specific_gravity, params.gravity,
                                                params.grain_diameter, params.shape_factor_3d, u_p)
         n_grains = number_of_moving_grains(grains_per_area, params.domain_length, params.slice_width)
+        if forced_n_grains is not None:
+            n_grains = int(forced_n_grains)
         if n_grains > params.max_grains:
             raise ParameterError("max_grains", f"the group stage needs {n_grains} grains (Meyer-Peter & Müller with "
                                                f"ū_p = {u_p:.3f} m/s), more than max_grains = {params.max_grains}; "

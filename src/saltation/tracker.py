@@ -48,6 +48,7 @@ def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
         height_bin=float(params.height_bin_over_d * d),
         # above this centre height no bed contact is possible (quick rejection in the hot loop)
         bed_reach_top=float((bed.grains_y.max() if bed.is_stored else bed.collision_level) + d),
+        grain_volume=float(params.shape_factor_3d * d ** 3),
     )
 
 
@@ -88,9 +89,11 @@ class Tracker:
         return self.state.shape[0]
 
     def reset_statistics(self) -> None:
+        self._statistics_start = self.steps
         n_bins = self.height_edges.size - 1
         self.time_in_bin = np.zeros(n_bins)
         self.u_time_in_bin = np.zeros(n_bins)
+        self.drag_time_in_bin = np.zeros(n_bins)
         self.totals = np.zeros(layout.N_TOTALS)
 
     def set_launch_sample(self, u_out: np.ndarray, v_out: np.ndarray) -> None:
@@ -115,7 +118,7 @@ class Tracker:
             done = advance(self.state, todo, self.time, dt, stage, self.flow.y0, 1.0 / self.flow.dy, self.flow.velocity,
                            self.consts, self.bed.lookup_x, self.bed.lookup_y, self.bed.first_grain_of_cell,
                            self.launch_u, self.launch_v, self.n_launch, self.hops, self.virtual, self.counters,
-                           self.totals, self.time_in_bin, self.u_time_in_bin,
+                           self.totals, self.time_in_bin, self.u_time_in_bin, self.drag_time_in_bin,
                            self.n_cells, self.cell_start, self.order, self.cell_of, self.pairs)
             if done == 0 and todo > 0 and self.counters[layout.C_HOPS] == 0 and self.counters[layout.C_VIRTUAL] == 0:
                 raise RuntimeError("record buffers too small for one step")  # cannot happen with records_per_step
@@ -162,6 +165,20 @@ class Tracker:
     def mean_velocity_by_height(self) -> np.ndarray:
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(self.time_in_bin > 0, self.u_time_in_bin / self.time_in_bin, np.nan)
+
+    def drag_force_density(self) -> np.ndarray:
+        """F_p(y): time-averaged streamwise drag the fluid exerts on the grains per unit volume of
+        each height cell (L B Δy) [N m⁻³] (MODEL.md §8)."""
+        duration = self.statistics_time
+        if duration <= 0:
+            return np.zeros_like(self.drag_time_in_bin)
+        cell_volume = self.params.domain_length * self.params.slice_width * np.diff(self.height_edges)
+        return self.params.fluid_density * self.drag_time_in_bin / (duration * cell_volume)
+
+    @property
+    def statistics_time(self) -> float:
+        """Simulated time since the statistics were last reset."""
+        return (self.steps - self._statistics_start) * self.params.dt
 
     def mean_particle_velocity(self) -> float:
         t = self.totals[layout.T_TIME]

@@ -56,5 +56,5 @@ KernelConstants = namedtuple("KernelConstants", [
     "inverse_mass_factor", "period", "bed_e", "bed_f", "particle_e", "particle_f", "bed_kind",
     "collision_level", "lookup_origin", "cell_width", "min_hop_height", "deposition_speed",
     "max_contacts_without_saltation", "launch_speed", "surface_clearance", "height_bin",
-    "bed_reach_top",
+    "bed_reach_top", "grain_volume",
 ])

@@ -1,5 +1,7 @@
 """The whole time loop inside njit: RK4 for every grain, bed contacts, grain–grain collisions,
-periodic wrap, and the time-weighted statistics of the existence density (MODEL.md §7, §10).
+periodic wrap, and the time-weighted statistics by height: the existence density, the particle
+velocity and the fluid drag on the grains, whose time average is the particle source term of the
+mixed-flow model (MODEL.md §7, §8, §10).
 
 ``advance`` runs up to ``n_steps`` steps and returns early when a record buffer is nearly full, so
 the Python driver can drain the buffers, judge convergence and show progress between calls.
@@ -9,9 +11,10 @@ import math
 
 import numpy as np
 
-from ..physics.equation_of_motion import rk4_step
+from ..physics.equation_of_motion import drag_force_over_density, rk4_step
 from .bed_contact import move_with_bed_contacts
 from .grain_contacts import resolve_grain_collisions
+from .flow_lookup import flow_velocity
 from .jit import kernel
 from .layout import (C_HOPS, C_STEPS, C_VIRTUAL, MAX_CONTACTS_PER_STEP, T_ABOVE, T_BELOW, T_TIME, T_U_TIME,
                      U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START, RECORDS_PER_GRAIN_STEP)
@@ -26,7 +29,7 @@ def seed_engine(seed):
 @kernel
 def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u, consts,
             lookup_x, lookup_y, first_grain_of_cell, launch_u, launch_v, n_launch,
-            hops, virtual, counters, totals, time_in_bin, u_time_in_bin,
+            hops, virtual, counters, totals, time_in_bin, u_time_in_bin, drag_time_in_bin,
             n_cells, cell_start, order, cell_of, pairs):
     n = state.shape[0]
     n_bins = time_in_bin.shape[0]
@@ -80,6 +83,8 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u
                 if b < n_bins:
                     time_in_bin[b] += dt
                     u_time_in_bin[b] += u * dt
+                    fluid_u = flow_velocity(y, flow_y0, flow_inverse_dy, flow_u)
+                    drag_time_in_bin[b] += drag_force_over_density(fluid_u, u, state[i, V], consts) * dt
                 else:
                     totals[T_ABOVE] += dt
         steps += 1

@@ -82,15 +82,20 @@ def build_dataset(result: SimulationResult) -> xr.Dataset:
     # --- existence density and velocity by height, per stage ---
     dens = np.full((2, centres.size), np.nan)
     umean = np.full((2, centres.size), np.nan)
+    drag = np.full((2, centres.size), np.nan)
     for k, st in enumerate(stages):
         if st is not None:
             dens[k] = st.tracker.existence_density()
             umean[k] = st.tracker.mean_velocity_by_height()
+            drag[k] = st.tracker.drag_force_density()
     ds["existence_density"] = (("stage", "height"), dens,
                                {"units": "m-1", "long_name": "vertical existence probability density of the grain centre "
                                                              "(time-weighted over all grains, integral 1 over the bins)"})
     ds["mean_particle_velocity_by_height"] = (("stage", "height"), umean,
                                               {"units": "m s-1", "long_name": "mean streamwise particle velocity at each height"})
+    ds["particle_drag_density"] = (("stage", "height"), drag,
+                                   {"units": "N m-3", "long_name": "time-averaged streamwise fluid drag on the grains per unit "
+                                                                   "volume of the height cell (F_p of the mixed flow)"})
 
     # --- hops ---
     hop_blocks = []
@@ -230,3 +235,49 @@ def global_attributes(result: SimulationResult) -> dict:
     attrs["param_bed_restitution_tangential"] = e
     attrs["param_bed_restitution_normal"] = f
     return attrs
+
+
+def build_coupled_dataset(coupled) -> xr.Dataset:
+    """The run in the converged mixed flow, plus the coupled profiles and the iteration history."""
+    from ..flow.profile import clear_water_profile
+
+    ds = build_dataset(coupled.simulation)
+    params = coupled.simulation.params
+    sol = coupled.solution
+    clear = clear_water_profile(params)
+    ds["clear_water_flow_velocity"] = (("flow_height",), clear.velocity,
+                                       {"units": "m s-1", "long_name": "clear-water log-law velocity U(y) (MODEL.md §3)"})
+    ds["mixed_flow_solution_velocity"] = (("flow_height",), sol.profile.velocity,
+                                          {"units": "m s-1", "long_name": "mixed-flow velocity solved from the last run's particle drag"})
+    ds["fluid_shear_stress"] = (("flow_height",), sol.fluid_shear,
+                                {"units": "Pa", "long_name": "fluid shear stress tau_f(y) of the mixed flow"})
+    ds["particle_drag_on_flow_grid"] = (("flow_height",), sol.particle_drag,
+                                        {"units": "N m-3", "long_name": "particle drag per unit volume F_p(y) on the flow grid"})
+    scalars = {
+        "fluid_shear_at_bed": (sol.fluid_shear_at_bed, "Pa", "fluid shear stress at the bed (y_r + k_s/30)"),
+        "particle_shear_at_bed": (sol.particle_shear_at_bed, "Pa", "integrated particle drag above the bed"),
+        "total_shear_at_bed": (sol.total_shear_at_bed, "Pa", "total shear rho g I_e (h - y_bed)"),
+        "fluid_bed_shear_fraction": (sol.fluid_shear_at_bed / (params.fluid_density * params.friction_velocity ** 2), "1",
+                                     "fluid shear at the bed relative to rho u*^2"),
+        "mixed_flow_bed_height": (sol.bed_height, "m", "height where the mixed-flow velocity vanishes"),
+        "coupling_converged": (int(coupled.converged), "1", "coupling iteration met its tolerance (1) or hit its limit (0)"),
+        "coupling_wall_time": (coupled.wall_time, "s", "wall-clock time of all coupling iterations"),
+    }
+    for name, (value, units, long_name) in scalars.items():
+        ds[name] = ((), value, {"units": units, "long_name": long_name})
+    history = coupled.history
+    for key, units, long_name in (("change", "1", "largest change of U(y) in this iteration relative to u*"),
+                                  ("bed_shear_fraction", "1", "fluid bed shear / total at the bed"),
+                                  ("saltations", "1", "saltations of the iteration's run"),
+                                  ("mean_length", "m", "mean saltation length of the iteration's run"),
+                                  ("mean_height", "m", "mean saltation height of the iteration's run"),
+                                  ("grains_per_area", "m-2", "grains per area Meyer-Peter & Mueller asks for in the iteration's flow"),
+                                  ("wall_time", "s", "wall-clock time of the iteration's run")):
+        ds[f"coupling_{key}"] = (("coupling_iteration",), np.array([row[key] for row in history], dtype=float),
+                                 {"units": units, "long_name": long_name})
+    ds = ds.assign_coords(coupling_iteration=("coupling_iteration", np.array([row["iteration"] for row in history]),
+                                              {"long_name": "coupling iteration"}))
+    ds.attrs["title"] = ds.attrs["title"] + " (mixed flow, two-way coupled)"
+    ds.attrs["coupling"] = ("PSI-cell mixed flow (MODEL.md §8): mixing length kappa (y - y_r) sqrt(1 - y/h), grain count "
+                            "fixed by the clear-water Meyer-Peter & Mueller estimate, same seed in every iteration")
+    return ds

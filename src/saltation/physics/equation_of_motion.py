@@ -45,3 +45,12 @@ def rk4_step(x, y, u, v, dt, flow_y0, flow_inverse_dy, flow_u, consts):
     u_new = u + sixth * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
     v_new = v + sixth * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
     return x_new, y_new, u_new, v_new
+
+
+@kernel
+def drag_force_over_density(fluid_u, u, v, consts):
+    """Streamwise drag the fluid exerts on one grain, divided by the fluid density [m⁴ s⁻²]:
+    ½ C_D A2 d² |U − u| (U − u), the first term of eq. (4)."""
+    ru = fluid_u - u
+    speed = math.sqrt(ru * ru + v * v)
+    return consts.grain_volume * consts.drag_factor * (consts.drag_coefficient_inf * speed + consts.stokes_drag_speed) * ru

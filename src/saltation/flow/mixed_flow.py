@@ -1,0 +1,99 @@
+"""Mixed flow: the fluid velocity profile with the particle drag as a momentum sink (MODEL.md §8),
+after the PSI-cell model of Gotoh, Tsujimoto & Nakagawa (1992).
+
+Steady, uniform, 1-D in y. Momentum: dτ_f/dy = −ρ g I_e + F_p(y), τ_f(h) = 0, so
+
+    τ_f(y) = ρ g I_e (h − y) − ∫_y^h F_p dy'.
+
+Closure: a mixing length. **Reading:** MODEL.md asks for Prandtl's l = κ (y − y_r) and for the
+solution without particles to be the log law of §3; with the linearly decreasing stress both cannot
+hold away from the bed (the pure Prandtl closure gives U' ∝ sqrt(1 − y/h) / (y − y_r)). We use
+l = κ (y − y_r) sqrt(1 − y/h), which is Prandtl's length where the grains move (y ≪ h) and makes the
+particle-free solution exactly the clear-water log law over the whole depth, so that the correction
+ratio mixed / clear water measures the effect of the grains only. Then
+
+    dU/dy = sqrt(τ_f / ρ) / l = (u*/κ) r(y) / (y − y_r),   r(y) = sqrt(max(τ_f, 0) / τ_0(y)),
+
+with τ_0(y) = ρ g I_e (h − y) the clear-water stress and u*² = g h I_e, and U = 0 at y_r + k_s/30.
+Integrated in ln(y − y_r) with the trapezoidal rule, which is exact for r ≡ 1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .profile import FlowProfile, profile_grid
+
+
+@dataclass(frozen=True)
+class MixedFlowSolution:
+    profile: FlowProfile
+    fluid_shear: np.ndarray  # τ_f(y) on the profile grid [Pa]
+    particle_drag: np.ndarray  # F_p(y) on the profile grid [N m-3]
+    bed_height: float  # y_r + k_s/30, where U = 0
+    fluid_shear_at_bed: float  # τ_f at bed_height [Pa]
+    particle_shear_at_bed: float  # ∫_bed^h F_p dy [Pa]
+    total_shear_at_bed: float  # ρ g I_e (h − bed_height) [Pa]
+
+    @property
+    def bed_shear_fraction(self) -> float:
+        """Fluid shear at the bed relative to the total ρ u*²."""
+        return self.fluid_shear_at_bed / self.total_shear_at_bed
+
+
+def drag_above(y, edges, drag_density):
+    """∫_y^∞ F_p dy' for F_p piecewise constant on the bins ``edges`` (exact: the running integral of
+    a piecewise-constant function is piecewise linear between the edges)."""
+    running = np.concatenate([[0.0], np.cumsum(drag_density * np.diff(edges))])
+    return running[-1] - np.interp(np.asarray(y, dtype=float), edges, running)
+
+
+def solve_mixed_flow(params, edges, drag_density) -> MixedFlowSolution:
+    """U(y) of the mixed flow for the particle drag ``drag_density`` (N m⁻³) on the height bins ``edges``."""
+    edges = np.asarray(edges, dtype=float)
+    drag_density = np.nan_to_num(np.asarray(drag_density, dtype=float))
+    rho = params.fluid_density
+    g_slope = params.gravity * params.energy_slope
+    h = params.flow_depth
+    y_r = params.theoretical_bed
+    z0 = params.roughness_height / 30.0
+    ustar = params.friction_velocity
+    y = profile_grid(params)
+
+    clear_stress = rho * g_slope * np.clip(h - y, 0.0, None)
+    particle_stress = drag_above(y, edges, drag_density)
+    fluid_stress = clear_stress - particle_stress
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(clear_stress > 0, np.sqrt(np.clip(fluid_stress, 0.0, None) / clear_stress), 1.0)
+    ratio = np.where(y >= h, 1.0, ratio)
+
+    z = y - y_r
+    velocity = np.zeros_like(y)
+    wet = z > z0
+    first = int(np.argmax(wet))
+    # from the roughness origin to the first grid point above it, with r at that point
+    velocity[first] = ustar / params.von_karman * ratio[first] * np.log(z[first] / z0)
+    log_z = np.log(z[first:])
+    increments = 0.5 * (ratio[first:-1] + ratio[first + 1:]) * np.diff(log_z)
+    velocity[first + 1:] = velocity[first] + ustar / params.von_karman * np.cumsum(increments)
+
+    bed = y_r + z0
+    particle_at_bed = float(drag_above(np.array([bed]), edges, drag_density)[0])
+    total_at_bed = rho * g_slope * (h - bed)
+    return MixedFlowSolution(
+        profile=FlowProfile(y=y, velocity=velocity, name="mixed_flow"),
+        fluid_shear=fluid_stress,
+        particle_drag=_bins_on_grid(y, edges, drag_density),
+        bed_height=float(bed),
+        fluid_shear_at_bed=float(total_at_bed - particle_at_bed),
+        particle_shear_at_bed=particle_at_bed,
+        total_shear_at_bed=float(total_at_bed),
+    )
+
+
+def _bins_on_grid(y, edges, values):
+    k = np.searchsorted(edges, y, side="right") - 1
+    inside = (k >= 0) & (k < len(values))
+    return np.where(inside, values[np.clip(k, 0, len(values) - 1)], 0.0)
