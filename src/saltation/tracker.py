@@ -137,17 +137,13 @@ class Tracker:
             self.counters[layout.C_VIRTUAL] = 0
 
     def hop_records(self) -> np.ndarray:
-        if not self._hop_chunks:
-            return np.zeros((0, layout.N_HOP))
-        if len(self._hop_chunks) > 1:
-            self._hop_chunks = [np.concatenate(self._hop_chunks)]
+        """Every hop recorded so far, one row per hop (columns: layout.HOP_FIELDS)."""
+        self._hop_chunks = _joined(self._hop_chunks, layout.N_HOP)
         return self._hop_chunks[0]
 
     def virtual_records(self) -> np.ndarray:
-        if not self._virtual_chunks:
-            return np.zeros((0, layout.N_VIRTUAL))
-        if len(self._virtual_chunks) > 1:
-            self._virtual_chunks = [np.concatenate(self._virtual_chunks)]
+        """Every virtual grain placed so far (columns: layout.VIRTUAL_FIELDS)."""
+        self._virtual_chunks = _joined(self._virtual_chunks, layout.N_VIRTUAL)
         return self._virtual_chunks[0]
 
     def counter(self, name: str) -> int:
@@ -189,3 +185,12 @@ class Tracker:
         if t <= 0:
             return 0.0, 0.0
         return float(self.totals[layout.T_BELOW] / t), float(self.totals[layout.T_ABOVE] / t)
+
+
+def _joined(chunks: list, width: int) -> list:
+    """The drained chunks as one array (kept joined, so repeated reads cost nothing)."""
+    if not chunks:
+        return [np.zeros((0, width))]
+    if len(chunks) > 1:
+        return [np.concatenate(chunks)]
+    return chunks
