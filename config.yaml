@@ -88,7 +88,7 @@ analysis:
     low_quantile: 0.01
     near_bed_band_over_d: 0.1
   velocity_pdf:                    # Fig. 13, bins of the vertical contact speed in m/s
-    min: 0.0
+    min: -0.4
     max: 1.2
     bin_width: 0.02
     mode_smoothing_bins: 1.5

@@ -140,7 +140,8 @@ def test_velocity_pdf_dataset(study):
         assert list(ds["contact"].values) == ["impact", "rebound"]
         width = float(ds["vertical_speed"].attrs["bin_width"])
         integral = ds["pdf_pooled"].sum("vertical_speed") * width
-        inside = 1 - ds["fraction_outside_bins"].max("seed")
+        n = ds["n_contacts_per_seed"]
+        inside = 1 - (ds["fraction_outside_bins"] * n).sum("seed") / n.sum("seed")
         np.testing.assert_allclose(integral.values[0], inside.values, atol=1e-9)
         per_seed = ds["n_contacts_per_seed"].sum("seed").values
         np.testing.assert_array_equal(ds["n_contacts"].values[0], per_seed)
@@ -208,7 +209,7 @@ def test_report_has_every_figure(study):
 
 
 def test_archive(study):
-    snakemake(study, "-j2", "--configfile", "tiny.yaml", "archive")
+    snakemake(study, "archive", "-j2", "--configfile", "tiny.yaml")
     name = yaml.safe_load(TINY.read_text())["archive"]["name"]
     path = study / f"results/archive/{name}.tar.gz"
     with tarfile.open(path) as tar:

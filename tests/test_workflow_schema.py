@@ -27,7 +27,7 @@ def run_with(workdir: Path, change) -> subprocess.CompletedProcess:
     change(cfg)
     (workdir / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
     # -j1, not -n: if validation let the config through, jobs would really start.
-    return subprocess.run([sys.executable, "-m", "snakemake", "-j1", "results/.numba-cache-warm.flag"], cwd=workdir,
+    return subprocess.run([sys.executable, "-m", "snakemake", "-j1", "compile_engine"], cwd=workdir,
                           capture_output=True, text=True, timeout=300, env=dict(os.environ))
 
 

@@ -7,7 +7,7 @@ rule bed_elevation:
         DATASETS["bed_elevation"],
     params:
         bed=irregular_bed_slice(),
-        analysis=config["analysis"]["bed_elevation"],
+        analysis=config_slice("analysis", "bed_elevation"),
         engine=ENGINE_HASH,
     log:
         "results/logs/datasets/bed_elevation.log",
@@ -27,7 +27,7 @@ rule existence_density:
         DATASETS["existence_density"],
     params:
         layout=calibration_layout(),
-        analysis=config["analysis"]["existence_density"],
+        analysis=config_slice("analysis", "existence_density"),
     log:
         "results/logs/datasets/existence_density.log",
     threads: 1
@@ -64,7 +64,7 @@ rule velocity_pdfs:
         DATASETS["velocity_pdfs"],
     params:
         layout=sweep_layout(),
-        analysis=config["analysis"]["velocity_pdf"],
+        analysis=config_slice("analysis", "velocity_pdf"),
     log:
         "results/logs/datasets/velocity_pdfs.log",
     threads: 1

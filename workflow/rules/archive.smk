@@ -24,7 +24,7 @@ rule resolved_config:
     output:
         "results/config.resolved.yaml",
     params:
-        config=config,
+        config=canonical(config),
     log:
         "results/logs/resolved_config.log",
     threads: 1

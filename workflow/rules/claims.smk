@@ -8,7 +8,7 @@ rule claims:
         md="results/claims.md",
         json="results/claims.json",
     params:
-        thresholds=config["analysis"]["claims"],
+        thresholds=config_slice("analysis", "claims"),
     log:
         "results/logs/claims.log",
     threads: 1

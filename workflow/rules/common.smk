@@ -19,7 +19,6 @@ from saltation.provenance import engine_source_hash
 BED_MODELS = ["temporarily_set", "regular", "irregular"]
 SWEEP_CASE = "sweep"
 RUN_PATTERN = "results/runs/{case}/{bed}/tau-{tau}/seed-{seed}.nc"
-COMPILE_FLAG = "results/.numba-cache-warm.flag"
 DATASETS = {
     "bed_elevation": "results/datasets/bed_elevation.nc",
     "existence_density": "results/datasets/existence_density_calibration.nc",
@@ -40,6 +39,10 @@ FIGURES = {
 # The engine is imported, not an input file, so Snakemake cannot see it change: its hash is a
 # param of the simulation rule instead.
 ENGINE_HASH = engine_source_hash()
+# The flag names the engine it warmed: a new engine is a new flag, so the simulations see a new
+# input. (An ancient() flag with the hash as a param would be simpler, but Snakemake then drops
+# every downstream job from the DAG while the flag's job is pending.)
+COMPILE_FLAG = f"results/.numba-cache/engine-{ENGINE_HASH[:16]}.flag"
 
 
 wildcard_constraints:
@@ -47,6 +50,18 @@ wildcard_constraints:
     bed="|".join(BED_MODELS),
     tau=r"[0-9.]+",
     seed=r"[0-9]+",
+
+
+def canonical(value):
+    """Params as plain values with sorted keys: Snakemake compares params by their text, so the
+    same config read from a differently ordered file must give the same params."""
+    if isinstance(value, dict):
+        return {str(k): canonical(value[k]) for k in sorted(value)}
+    if isinstance(value, (list, tuple)):
+        return [canonical(v) for v in value]
+    if hasattr(value, "item") and not isinstance(value, (str, bytes)):
+        return value.item()
+    return value
 
 
 def tau_label(value):
@@ -108,7 +123,7 @@ def run_parameters(case, bed, tau, seed):
         shields = CALIB_TAU
     values.update(bed_model=bed, shields=float(shields), seed=int(seed), group_stage=True,
                   labels={"case": case, "workflow": "gotoh-saltation-study"})
-    return {k: (float(v) if isinstance(v, float) else v) for k, v in values.items()}
+    return canonical(values)
 
 
 def sweep_run_path(bed, tau, seed):
@@ -160,20 +175,33 @@ def irregular_bed_slice():
     """What the irregular bed's geometry depends on (not e, f: a coefficient change must not
     redo Figs. 4-5)."""
     irregular = config["bed_models"]["irregular"]
-    return {"grain_diameter": float(config["physics"]["grain_diameter"]),
-            "domain_length_over_d": float(config["geometry"]["domain_length_over_d"]),
-            "repose_angle_deg": float(irregular["repose_angle_deg"]),
-            "bed_height_std_over_d": float(irregular["bed_height_std_over_d"])}
+    return canonical({"grain_diameter": float(config["physics"]["grain_diameter"]),
+                      "domain_length_over_d": float(config["geometry"]["domain_length_over_d"]),
+                      "repose_angle_deg": float(irregular["repose_angle_deg"]),
+                      "bed_height_std_over_d": float(irregular["bed_height_std_over_d"])})
 
 
 def sweep_layout():
-    return {"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
-            "shields_labels": list(SWEEP_TAU), "seeds": list(SWEEP_SEEDS)}
+    return canonical({"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
+                      "shields_labels": list(SWEEP_TAU), "seeds": list(SWEEP_SEEDS)})
 
 
 def calibration_layout():
-    return {"shields": CALIB_TAU, "seeds": list(CALIB_SEEDS),
-            "cases": [dict(id=calibration_id(c), case=calibration_case_name(c), **c) for c in config["calibration"]["cases"]]}
+    return canonical({"shields": CALIB_TAU, "seeds": list(CALIB_SEEDS),
+                      "cases": [dict(id=calibration_id(c), case=calibration_case_name(c), **c)
+                                for c in config["calibration"]["cases"]]})
+
+
+def config_slice(*keys):
+    """config[k1][k2]..., canonical (see canonical())."""
+    value = config
+    for key in keys:
+        value = value[key]
+    return canonical(value)
+
+
+def figure_params(**extra):
+    return canonical(dict(dpi=config["figures"]["dpi"], **extra))
 
 
 def git_describe():

@@ -9,7 +9,7 @@ rule fig04_bed_elevation:
         png=report("results/figures/fig04_bed_elevation.png", caption="../report/fig04_bed_elevation.rst", category="Figures"),
         pdf="results/figures/fig04_bed_elevation.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi']),
+        figure=figure_params(),
     log:
         "results/logs/figures/fig04_bed_elevation.log",
     threads: 1
@@ -27,7 +27,7 @@ rule fig05_normal_deviation:
         png=report("results/figures/fig05_normal_deviation.png", caption="../report/fig05_normal_deviation.rst", category="Figures"),
         pdf="results/figures/fig05_normal_deviation.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi']),
+        figure=figure_params(),
     log:
         "results/logs/figures/fig05_normal_deviation.log",
     threads: 1
@@ -45,7 +45,7 @@ rule fig07_existence_temporarily_regular:
         png=report("results/figures/fig07_existence_temporarily_regular.png", caption="../report/fig07_existence_temporarily_regular.rst", category="Figures"),
         pdf="results/figures/fig07_existence_temporarily_regular.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi'], cases=config['figures']['fig07_cases'], height_max_over_d=config['figures']['height_max_over_d']),
+        figure=figure_params(cases=config["figures"]["fig07_cases"], height_max_over_d=config["figures"]["height_max_over_d"]),
     log:
         "results/logs/figures/fig07_existence_temporarily_regular.log",
     threads: 1
@@ -63,7 +63,7 @@ rule fig08_existence_regular_irregular:
         png=report("results/figures/fig08_existence_regular_irregular.png", caption="../report/fig08_existence_regular_irregular.rst", category="Figures"),
         pdf="results/figures/fig08_existence_regular_irregular.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi'], cases=config['figures']['fig08_cases'], height_max_over_d=config['figures']['height_max_over_d']),
+        figure=figure_params(cases=config["figures"]["fig08_cases"], height_max_over_d=config["figures"]["height_max_over_d"]),
     log:
         "results/logs/figures/fig08_existence_regular_irregular.log",
     threads: 1
@@ -81,7 +81,7 @@ rule fig09_contact_velocities:
         png=report("results/figures/fig09_contact_velocities.png", caption="../report/fig09_contact_velocities.rst", category="Figures"),
         pdf="results/figures/fig09_contact_velocities.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi']),
+        figure=figure_params(),
     log:
         "results/logs/figures/fig09_contact_velocities.log",
     threads: 1
@@ -99,7 +99,7 @@ rule fig10_saltation_length:
         png=report("results/figures/fig10_saltation_length.png", caption="../report/fig10_saltation_length.rst", category="Figures"),
         pdf="results/figures/fig10_saltation_length.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi']),
+        figure=figure_params(),
     log:
         "results/logs/figures/fig10_saltation_length.log",
     threads: 1
@@ -117,7 +117,7 @@ rule fig11_saltation_height:
         png=report("results/figures/fig11_saltation_height.png", caption="../report/fig11_saltation_height.rst", category="Figures"),
         pdf="results/figures/fig11_saltation_height.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi']),
+        figure=figure_params(),
     log:
         "results/logs/figures/fig11_saltation_height.log",
     threads: 1
@@ -135,7 +135,7 @@ rule fig13_vertical_velocity_pdfs:
         png=report("results/figures/fig13_vertical_velocity_pdfs.png", caption="../report/fig13_vertical_velocity_pdfs.rst", category="Figures"),
         pdf="results/figures/fig13_vertical_velocity_pdfs.pdf",
     params:
-        figure=dict(dpi=config['figures']['dpi'], shields=[float(t) for t in config['figures']['fig13_shields']]),
+        figure=figure_params(shields=[float(t) for t in config["figures"]["fig13_shields"]]),
     log:
         "results/logs/figures/fig13_vertical_velocity_pdfs.log",
     threads: 1

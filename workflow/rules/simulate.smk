@@ -6,8 +6,6 @@ rule compile_engine:
     jobs load them instead of each compiling (and racing on) the cache."""
     output:
         touch(COMPILE_FLAG),
-    params:
-        engine=ENGINE_HASH,
     log:
         "results/logs/compile_engine.log",
     threads: 1
@@ -20,9 +18,7 @@ rule compile_engine:
 
 rule simulate:
     input:
-        # ancient: a re-warmed cache alone must not rerun finished simulations; an engine change
-        # reruns them through params.engine.
-        compiled=ancient(COMPILE_FLAG),
+        compiled=COMPILE_FLAG,
     output:
         RUN_PATTERN,
     params:
