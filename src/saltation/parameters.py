@@ -91,7 +91,7 @@ class RunParameters:
     fluid_density: float = 1000.0
     coupling_relaxation: float = 0.5
     coupling_tolerance: float = 0.02
-    coupling_max_iterations: int = 8
+    coupling_max_iterations: int = 12
     # Extra keys a caller attached (e.g. the workflow's case name); recorded, never used.
     labels: Mapping[str, str] = field(default_factory=dict)
 
