@@ -56,7 +56,7 @@ numerics:                          # MODEL.md §7, §10; chosen for the 15-minut
   pilot_saltations: 2000
   pilot_max_time: 600.0
   group_target_saltations: 20000
-  group_max_time: 120.0
+  group_max_time: 240.0            # only the low-tau* runs reach it; they need the time for their saltations
   checkpoint_interval: 0.5
   convergence_tolerance: 0.01
   convergence_checkpoints: 3
@@ -67,7 +67,7 @@ numerics:                          # MODEL.md §7, §10; chosen for the 15-minut
 
 sweep:                             # Figs. 9-13, Table-2 coefficients
   shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]
-  seeds: 4                         # seeds 1..n per (bed model, Shields number)
+  seeds: 5                         # seeds 1..n per (bed model, Shields number)
 
 calibration:                       # Figs. 7-8, MODEL.md §5
   shields: 0.23

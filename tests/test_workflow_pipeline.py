@@ -303,3 +303,25 @@ def test_engine_change_reruns_every_simulation(study, tiny, tmp_path):
     n_runs = 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"] + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
     assert len(simulate_outputs(jobs)) == n_runs
     assert "compile_engine" in jobs and "bed_elevation" in jobs
+
+
+# --- the simulation jobs run in threads of the Snakemake process: same result as the CLI ------------
+def test_a_workflow_run_equals_the_same_run_from_the_cli(study, tmp_path):
+    run_file = study / "results/runs/sweep/temporarily_set/tau-0.3/seed-2.nc"
+    with xr.open_dataset(run_file) as ds:
+        params = json.loads(ds.attrs["parameters_json"])
+        expected = {k: ds[k].values.copy() for k in ("hop_length", "hop_height", "u_in", "v_out", "existence_density")}
+    (tmp_path / "run.yaml").write_text(yaml.safe_dump(params))
+    subprocess.run([sys.executable, "-m", "saltation.cli", "run", "--config", str(tmp_path / "run.yaml"), "-o",
+                    str(tmp_path / "cli.nc"), "--quiet"], check=True, timeout=300)
+    with xr.open_dataset(tmp_path / "cli.nc") as ds:
+        for name, values in expected.items():
+            np.testing.assert_array_equal(ds[name].values, values, err_msg=name)
+
+
+def test_lint_suggests_nothing_but_software_environments(study):
+    proc = snakemake(study, "--configfile", "tiny.yaml", "--lint", check=False)
+    lints = set(re.findall(r"^\s+\* (.+?):\s*$", proc.stdout + proc.stderr, re.M))
+    # The software is this repository's package and its pinned extras (pip install -e '.[workflow]'),
+    # not a per-rule conda environment.
+    assert lints <= {"Specify a conda environment or container for each rule."}, lints

@@ -5,9 +5,8 @@ import os
 import subprocess
 import sys
 
-# Before anything imports numba (the simulation jobs run in this process, see simulation_job.py):
-# two jobs share two cores, so none may start a thread pool of its own.
-os.environ["NUMBA_NUM_THREADS"] = "1"
+# The simulation jobs run in this process (see simulation_job.py); importing it first also fixes
+# numba to one thread before anything imports numba.
 sys.path.insert(0, os.path.join(workflow.basedir, "workflow", "scripts"))
 import simulation_job  # noqa: E402
 

@@ -9,7 +9,9 @@ it Snakemake runs the same function in a subprocess, correct but slower.
 """
 import os
 
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+# Two jobs share two cores: no job may start a numba thread pool of its own. Set on import, which
+# common.smk does before anything imports numba; scripts started by Snakemake inherit it.
+os.environ["NUMBA_NUM_THREADS"] = "1"
 
 import threading
 import time
