@@ -25,9 +25,26 @@ def deepest_overlap(tracker):
     return float(np.max(1.0 - np.hypot(dx, dy) / d))
 
 
-@pytest.fixture(scope="module", params=BEDS)
+def deepest_grain_overlap(tracker):
+    """Largest overlap between two moving grains, in diameters (≤ 0 means none)."""
+    d = tracker.bed.diameter
+    x = tracker.state[:, layout.X]
+    y = tracker.state[:, layout.Y]
+    dx = x[:, None] - x[None, :]
+    dx -= tracker.bed.period * np.floor(dx / tracker.bed.period + 0.5)
+    gap = np.hypot(dx, y[:, None] - y[None, :]) + np.eye(len(x)) * 1e9
+    return float(np.max(1.0 - gap / d))
+
+
+# Low Shields numbers rattle in pockets and deposit often (the hard cases for contacts and
+# re-entrainment); high ones are crowded with grain collisions.
+CASES = [(bed, tau) for bed in BEDS for tau in (0.1, 0.3)]
+
+
+@pytest.fixture(scope="module", params=CASES, ids=[f"{b}-{t}" for b, t in CASES])
 def finished_run(request):
-    return simulate(quick_params(bed_model=request.param, shields=0.3, seed=2, group_max_time=2.0))
+    bed, tau = request.param
+    return simulate(quick_params(bed_model=bed, shields=tau, seed=2, group_max_time=2.0))
 
 
 def test_no_grain_inside_the_bed_after_any_step(finished_run):
@@ -40,6 +57,21 @@ def test_no_grain_inside_the_bed_after_any_step(finished_run):
     assert tracker.counter("bed_contacts") > 100
 
 
+def test_moving_grains_do_not_stay_overlapped(finished_run):
+    """Collisions are resolved at their contact instant, and re-entrained grains are placed clear
+    of the others: an overlap may appear within a crowded step but must not persist."""
+    tracker = finished_run.group.tracker
+    overlapped_steps = 0
+    worst = -np.inf
+    for _ in range(1000):
+        tracker.run(1, layout.STAGE_GROUP)
+        depth = deepest_grain_overlap(tracker)
+        worst = max(worst, depth)
+        overlapped_steps += depth > 1e-3
+    assert overlapped_steps <= 20
+    assert worst < 0.1
+
+
 def test_no_nan_anywhere_and_hops_are_well_formed(finished_run):
     for stage in (finished_run.pilot, finished_run.group):
         state = stage.tracker.state
@@ -50,8 +82,13 @@ def test_no_nan_anywhere_and_hops_are_well_formed(finished_run):
         assert (hops[:, layout.H_HEIGHT] >= 0).all()
         assert (hops[:, layout.H_DURATION] > 0).all()
         assert (np.abs(hops[:, layout.H_ALPHA_LANDING]) < np.pi / 2).all()
-        # the landing velocity points into the bed at the contact, the rebound out of it
-        assert (hops[:, layout.H_V_OUT] > -np.abs(hops[:, layout.H_U_OUT])).all()
+        # at each contact the incoming velocity approaches the touched grain and the rebound leaves
+        # it; the normal follows from α = atan2(−n_x, n_y)
+        def normal_speed(u, v, alpha):
+            return -u * np.sin(alpha) + v * np.cos(alpha)
+
+        assert (normal_speed(hops[:, layout.H_U_IN], hops[:, layout.H_V_IN], hops[:, layout.H_ALPHA_LANDING]) < 0).all()
+        assert (normal_speed(hops[:, layout.H_U_OUT], hops[:, layout.H_V_OUT], hops[:, layout.H_ALPHA_TAKEOFF]) >= 0).all()
     density = finished_run.group.tracker.existence_density()
     assert np.isfinite(density).all()
     assert np.sum(density * np.diff(finished_run.group.tracker.height_edges)) == pytest.approx(1.0)

@@ -21,7 +21,7 @@ def test_without_particles_the_solver_returns_the_log_law(shields):
     solution = solve_mixed_flow(params, EDGES, np.zeros(240))
     clear = clear_water_profile(params)
     assert np.max(np.abs(solution.profile.velocity - clear.velocity)) < 1e-12 * params.friction_velocity + 1e-12
-    assert solution.bed_shear_fraction == pytest.approx(1.0)
+    assert solution.fluid_share_at_bed == pytest.approx(1.0)
 
 
 def test_drag_above_integrates_a_piecewise_constant_density_exactly():

@@ -53,11 +53,12 @@ def run_coupled(params, progress=None) -> CoupledResult:
             n_grains = result.n_grains
         edges, drag = drag_of(result)
         solution = solve_mixed_flow(params, edges, drag)
+        # converged when the flow the grains ran in solves the momentum balance of their own drag
+        change = float(np.max(np.abs(solution.profile.velocity - flow.velocity)) / ustar)
         relaxed = (1 - params.coupling_relaxation) * flow.velocity + params.coupling_relaxation * solution.profile.velocity
-        change = float(np.max(np.abs(relaxed - flow.velocity)) / ustar)
         stage = result.group if result.group is not None else result.pilot
         n, mean_length, mean_height = running_means(stage.tracker.hop_records(), params)
-        history.append(dict(iteration=iteration, change=change, bed_shear_fraction=solution.bed_shear_fraction,
+        history.append(dict(iteration=iteration, change=change, bed_shear_fraction=solution.fluid_share_at_bed,
                             saltations=n, mean_length=mean_length, mean_height=mean_height,
                             n_grains=result.n_grains, grains_per_area=result.grains_per_area,
                             wall_time=result.wall_time))

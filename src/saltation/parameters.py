@@ -167,8 +167,8 @@ class RunParameters:
             raise ParameterError("flow_table_points", f"must be >= 100, got {self.flow_table_points}")
         if self.seed < 0:
             raise ParameterError("seed", f"must be a whole number >= 0, got {self.seed}")
-        if self.theoretical_bed_over_d >= 0.5 + self.collision_level_over_d:
-            raise ParameterError("theoretical_bed_over_d", "must lie below the grain crests")
+        if self.theoretical_bed_over_d >= 0.5:
+            raise ParameterError("theoretical_bed_over_d", f"must lie below the mean crest level (0.5 d), got {self.theoretical_bed_over_d}")
         # A grain may not cross more than a tenth of a diameter per step (the in-step contact
         # search and the neighbour cells assume it).
         top_speed = self.max_flow_speed

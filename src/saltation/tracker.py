@@ -120,11 +120,13 @@ class Tracker:
                            self.launch_u, self.launch_v, self.n_launch, self.hops, self.virtual, self.counters,
                            self.totals, self.time_in_bin, self.u_time_in_bin, self.drag_time_in_bin,
                            self.n_cells, self.cell_start, self.order, self.cell_of, self.pairs)
-            if done == 0 and todo > 0 and self.counters[layout.C_HOPS] == 0 and self.counters[layout.C_VIRTUAL] == 0:
-                raise RuntimeError("record buffers too small for one step")  # cannot happen with records_per_step
+            assert done > 0 or self.counters[layout.C_HOPS] or self.counters[layout.C_VIRTUAL], "buffers hold no step"
             todo -= done
             self.steps += done
             self._drain()
+        if self.counters[layout.C_DROPPED]:
+            raise RuntimeError(f"{int(self.counters[layout.C_DROPPED])} records did not fit their buffers; "
+                               "the statistics of this run would be incomplete")
 
     def _drain(self) -> None:
         k = int(self.counters[layout.C_HOPS])

@@ -23,7 +23,10 @@ def build(params, rng) -> Bed:
     d = params.grain_diameter
     x, y = draw_irregular_chain(rng, d, params.domain_length, params.bed_height_std_over_d * d,
                                 math.radians(params.repose_angle_deg))
-    return Bed.stored("irregular", d, params.domain_length, x, y)
+    # The datum y = 0 is the mean bed-grain centre height (MODEL.md §1). The chain starts on the
+    # mean bed of its distribution, but one period's sample mean scatters by ~0.03 d from seed to
+    # seed, which would shift every height statistic of the run: measure from the sample mean.
+    return Bed.stored("irregular", d, params.domain_length, x, y - y.mean())
 
 
 def draw_irregular_chain(rng, diameter, period, height_std, repose_angle):

@@ -38,8 +38,9 @@ class MixedFlowSolution:
     total_shear_at_bed: float  # ρ g I_e (h − bed_height) [Pa]
 
     @property
-    def bed_shear_fraction(self) -> float:
-        """Fluid shear at the bed relative to the total ρ u*²."""
+    def fluid_share_at_bed(self) -> float:
+        """Fluid shear at the bed relative to the total shear there, ρ g I_e (h − y_bed); the
+        output's ``fluid_bed_shear_fraction`` is relative to ρ u*² instead (1.5 % larger)."""
         return self.fluid_shear_at_bed / self.total_shear_at_bed
 
 

@@ -20,7 +20,7 @@ from ..physics.equation_of_motion import rk4_step
 from .bed_geometry import NO_CONTACT, first_stored_contact
 from .hops import finish_hop, reentrain, start_hop
 from .jit import kernel
-from .layout import (C_BED_CONTACTS, C_CONTACT_EVENTS, C_DEP_CONTACTS, C_DEP_POCKET, C_DEP_SPEED, C_VIRTUAL,
+from .layout import (C_BED_CONTACTS, C_CONTACT_EVENTS, C_DEP_CONTACTS, C_DEP_POCKET, C_DEP_SPEED, C_DROPPED, C_VIRTUAL, VG_STAGE,
                      CONTACTS_SINCE_SALTATION, MAX_CONTACTS_PER_STEP, U, V, VG_PARTICLE, VG_T, VG_X, VG_Y, X, Y)
 
 MAX_VIRTUAL_DRAWS = 64
@@ -38,6 +38,12 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
     rebound_speed2 = 0.0
     exhausted = True
     for _ in range(MAX_CONTACTS_PER_STEP):
+        if duration <= 0.0:
+            exhausted = False
+            break
+        # the mean velocity along the straight path: it approaches whatever the path runs into
+        chord_u = (xb - xa) / duration
+        chord_v = (yb - ya) / duration
         # --- where along the path is the first contact? ---
         nx = 0.0
         ny = 0.0
@@ -69,38 +75,46 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
             vc = va + s * (vb - va)
         tc = t0 + s * duration
         remaining = (1.0 - s) * duration
-        if not stored:
+        if stored:
+            normal_in = uc * nx + vc * ny
+            if normal_in >= 0.0:
+                # Grazing: the step's path runs into the grain but the velocity interpolated at the
+                # contact already leaves it (the path curves back in within the step). The path's
+                # own normal velocity is the approach: use it, keep the tangential velocity.
+                chord_normal = chord_u * nx + chord_v * ny
+                if chord_normal >= 0.0:
+                    exhausted = False
+                    break
+                uc += (chord_normal - normal_in) * nx
+                vc += (chord_normal - normal_in) * ny
+        else:
             # Virtual grain touching the particle, centre at offset ξ d (MODEL.md §6, Reading):
-            # redraw ξ until the particle approaches it.
+            # redraw ξ until the particle approaches it. The path descends through the level, so
+            # a grazing velocity is replaced by the path's own descent as above.
+            if vc >= 0.0:
+                vc = chord_v
             found = False
-            if vc < 0.0:
-                for _draw in range(MAX_VIRTUAL_DRAWS):
-                    xi = np.random.random() - 0.5
-                    nx = -xi
-                    ny = math.sqrt(1.0 - xi * xi)
-                    if uc * nx + vc * ny < 0.0:
-                        found = True
-                        break
-            if found:
-                k = counters[C_VIRTUAL]
-                if k < virtual.shape[0]:
-                    virtual[k, VG_T] = tc
-                    gx = xc - nx * d
-                    virtual[k, VG_X] = gx - consts.period * math.floor(gx / consts.period)
-                    virtual[k, VG_Y] = yc - ny * d
-                    virtual[k, VG_PARTICLE] = i
-                    counters[C_VIRTUAL] = k + 1
-            else:
+            for _draw in range(MAX_VIRTUAL_DRAWS):
+                xi = np.random.random() - 0.5
+                nx = -xi
+                ny = math.sqrt(1.0 - xi * xi)
+                if uc * nx + vc * ny < 0.0:
+                    found = True
+                    break
+            if not found:  # only when u is huge against v: fall back to a flat contact
                 nx = 0.0
                 ny = 1.0
-        if uc * nx + vc * ny >= 0.0:
-            # Grazing: the path touches the grain but the velocity already leaves it. Slide on.
-            xa, ya = xc, yc
-            ua, va = uc, vc
-            xb, yb, ub, vb = rk4_step(xc, yc, uc, vc, remaining, flow[0], flow[1], flow[2], consts)
-            t0 = tc
-            duration = remaining
-            continue
+            k = counters[C_VIRTUAL]
+            if k < virtual.shape[0]:
+                virtual[k, VG_T] = tc
+                gx = xc - nx * d
+                virtual[k, VG_X] = gx - consts.period * math.floor(gx / consts.period)
+                virtual[k, VG_Y] = yc - ny * d
+                virtual[k, VG_PARTICLE] = i
+                virtual[k, VG_STAGE] = stage
+                counters[C_VIRTUAL] = k + 1
+            else:
+                counters[C_DROPPED] += 1
         uo, vo = rebound_velocity_eq6(uc, vc, nx, ny, consts.bed_e, consts.bed_f)
         alpha = contact_angle(nx, ny)
         if contacts == 0:
@@ -122,7 +136,7 @@ def move_with_bed_contacts(state, i, xa, ya, xb, yb, ua, va, ub, vb, t0, duratio
     state[i, V] = vb
     if contacts > 0:
         # Trapping (MODEL.md §6): too slow after the contact, too long without a saltation, or
-        # caught in a pocket that keeps it bouncing within one step.
+        # caught in a pocket that keeps it bouncing MAX_CONTACTS_PER_STEP times within one step.
         if rebound_speed2 < consts.deposition_speed * consts.deposition_speed:
             counters[C_DEP_SPEED] += 1
             reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters)

@@ -48,7 +48,7 @@ def first_stored_contact(xa, ya, xb, yb, lookup_x, lookup_y, first_grain_of_cell
             else:
                 disc = b * b - a * c
                 s = NO_CONTACT
-                if disc >= 0.0:
+                if disc > 0.0:  # a path that only touches the circle (disc = 0) does not enter it
                     s = (-b - math.sqrt(disc)) / a
             if s <= 1.0 and s < best_s:
                 best_s = s

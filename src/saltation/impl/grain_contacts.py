@@ -13,7 +13,8 @@ from ..physics.grain_collision import grain_collision
 from .bed_contact import move_with_bed_contacts
 from .bed_geometry import is_outside_bed
 from .jit import kernel
-from .layout import C_GRAIN_COLLISIONS, U, V, X, X_START, Y, Y_START
+from .layout import (C_DROPPED, C_GRAIN_COLLISIONS, COLLISIONS_IN_HOP, HAS_TAKEOFF, REENTRAINED, TAKEOFF_T, U, V, X,
+                     X_START, Y, Y_START)
 from .neighbours import overlapping_pairs
 
 
@@ -24,6 +25,9 @@ def resolve_grain_collisions(state, t, dt, stage, flow, lookup_x, lookup_y, firs
     period = consts.period
     d = consts.diameter
     n_pairs = overlapping_pairs(state, period, d, n_cells, cell_start, order, cell_of, pairs)
+    if n_pairs > pairs.shape[0]:
+        counters[C_DROPPED] += n_pairs - pairs.shape[0]
+        n_pairs = pairs.shape[0]
     for p in range(n_pairs):
         i = pairs[p, 0]
         j = pairs[p, 1]
@@ -39,6 +43,11 @@ def resolve_grain_collisions(state, t, dt, stage, flow, lookup_x, lookup_y, firs
         y0 = state[j, Y_START] - state[i, Y_START]
         c = x0 * x0 + y0 * y0 - d * d
         s = 0.0
+        if state[i, REENTRAINED] == 1.0 or state[j, REENTRAINED] == 1.0:
+            # a re-entrained grain has no path in this step: the collision acts at the end
+            x0 = x1
+            y0 = y1
+            c = -1.0
         if c > 0.0:
             ddx = x1 - x0
             ddy = y1 - y0
@@ -64,17 +73,23 @@ def resolve_grain_collisions(state, t, dt, stage, flow, lookup_x, lookup_y, firs
             continue  # already separating
         ui, vi, uj, vj = grain_collision(ui, vi, uj, vj, nx, ny, consts.particle_e, consts.particle_f)
         counters[C_GRAIN_COLLISIONS] += 1
+        state[i, COLLISIONS_IN_HOP] += 1.0
+        state[j, COLLISIONS_IN_HOP] += 1.0
         remaining = (1.0 - s) * dt
         t_contact = t + s * dt
         for g, ug, vg in ((i, ui, vi), (j, uj, vj)):
+            bounced = state[g, HAS_TAKEOFF] == 1.0 and state[g, TAKEOFF_T] >= t  # a bed contact in this step
             xs = state[g, X_START] + s * (state[g, X] - state[g, X_START])
             ys = state[g, Y_START] + s * (state[g, Y] - state[g, Y_START])
-            teleported = abs(state[g, X] - state[g, X_START]) > 0.5 * d  # re-entrained this step
-            if teleported or not is_outside_bed(xs, ys, lookup_x, lookup_y, first_grain_of_cell, consts, 1e-9):
-                # the grain bounced off the bed (or was re-entrained) earlier in this step: the
-                # straight interpolation would cut into the bed, so it acts at the end-of-step position
-                xs = state[g, X]
-                ys = state[g, Y]
+            if (bounced or state[g, REENTRAINED] == 1.0
+                    or not is_outside_bed(xs, ys, lookup_x, lookup_y, first_grain_of_cell, consts, 1e-9)):
+                # The straight path from the step's start is not where this grain went (it
+                # bounced off the bed or was re-entrained in this step): going back along it would
+                # undo a recorded contact or cut into the bed. The collision acts at the end of
+                # the step instead: new velocity, same position.
+                state[g, U] = ug
+                state[g, V] = vg
+                continue
             xe, ye, ue, ve = rk4_step(xs, ys, ug, vg, remaining, flow[0], flow[1], flow[2], consts)
             move_with_bed_contacts(state, g, xs, ys, xe, ye, ug, vg, ue, ve, t_contact, remaining, stage, flow,
                                    lookup_x, lookup_y, first_grain_of_cell, consts,

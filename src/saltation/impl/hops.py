@@ -11,11 +11,14 @@ import numpy as np
 
 from .bed_geometry import surface_height
 from .jit import kernel
-from .layout import (C_DEPOSITIONS, C_HOPS, CONTACTS_SINCE_SALTATION, H_ALPHA_LANDING, H_ALPHA_TAKEOFF,
+from .layout import (C_DEPOSITIONS, C_DROPPED, C_HOPS, COLLISIONS_IN_HOP, CONTACTS_SINCE_SALTATION,
+                     H_ALPHA_LANDING, H_ALPHA_TAKEOFF, H_GRAIN_COLLISIONS, REENTRAINED,
                      H_DURATION, H_HEIGHT, H_LANDING_T, H_LANDING_X, H_LANDING_Y, H_LENGTH, H_MAX_HEIGHT,
                      H_PARTICLE, H_STAGE, H_TAKEOFF_X, H_TAKEOFF_Y, H_U_IN, H_U_OUT, H_V_IN, H_V_OUT,
                      HAS_TAKEOFF, TAKEOFF_ALPHA, TAKEOFF_T, TAKEOFF_U, TAKEOFF_V, TAKEOFF_X, TAKEOFF_Y, U, V,
                      WRAPS, X, Y, Y_MAX)
+
+REENTRAINMENT_TRIES = 100  # places tried before a re-entrained grain may touch another one
 
 
 @kernel
@@ -30,6 +33,7 @@ def finish_hop(state, i, x_land, y_land, t_land, u_in, v_in, alpha, stage, const
         return
     k = counters[C_HOPS]
     if k >= hops.shape[0]:
+        counters[C_DROPPED] += 1  # the driver refuses a run that lost records
         return
     period = consts.period
     y_max = max(state[i, Y_MAX], y_land)
@@ -51,6 +55,7 @@ def finish_hop(state, i, x_land, y_land, t_land, u_in, v_in, alpha, stage, const
     hops[k, H_STAGE] = stage
     hops[k, H_PARTICLE] = i
     hops[k, H_LANDING_T] = t_land
+    hops[k, H_GRAIN_COLLISIONS] = state[i, COLLISIONS_IN_HOP]
     counters[C_HOPS] = k + 1
     if height >= consts.min_hop_height:
         state[i, CONTACTS_SINCE_SALTATION] = 0.0
@@ -67,15 +72,35 @@ def start_hop(state, i, x, y, t, u_out, v_out, alpha, period):
     state[i, TAKEOFF_ALPHA] = alpha
     state[i, Y_MAX] = y
     state[i, HAS_TAKEOFF] = 1.0
+    state[i, COLLISIONS_IN_HOP] = 0.0
 
 
 @kernel
 def reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_u, launch_v, n_launch, counters):
     """A deposited grain is re-entrained at once (MODEL.md §6): a random x, just above the bed
-    there, launched with a rebound velocity drawn from the pilot's saltation rebounds."""
+    there and clear of every other moving grain, launched with a rebound velocity drawn from the
+    pilot's saltation rebounds."""
     counters[C_DEPOSITIONS] += 1
-    x = np.random.random() * consts.period
-    y = surface_height(x, lookup_x, lookup_y, first_grain_of_cell, consts) + consts.surface_clearance
+    n = state.shape[0]
+    period = consts.period
+    limit = consts.diameter * consts.diameter
+    x = 0.0
+    y = 0.0
+    for _try in range(REENTRAINMENT_TRIES):
+        x = np.random.random() * period
+        y = surface_height(x, lookup_x, lookup_y, first_grain_of_cell, consts) + consts.surface_clearance
+        clear = True
+        for j in range(n):  # O(N), but only at a deposition
+            if j == i:
+                continue
+            dx = state[j, X] - x
+            dx -= period * math.floor(dx / period + 0.5)
+            dy = state[j, Y] - y
+            if dx * dx + dy * dy < limit:
+                clear = False
+                break
+        if clear:
+            break
     if n_launch > 0:
         k = np.random.randint(0, n_launch)
         u, v = launch_u[k], launch_v[k]
@@ -89,3 +114,5 @@ def reentrain(state, i, lookup_x, lookup_y, first_grain_of_cell, consts, launch_
     state[i, Y_MAX] = y
     state[i, HAS_TAKEOFF] = 0.0
     state[i, CONTACTS_SINCE_SALTATION] = 0.0
+    state[i, COLLISIONS_IN_HOP] = 0.0
+    state[i, REENTRAINED] = 1.0

@@ -13,31 +13,35 @@ Y_MAX = 12
 HAS_TAKEOFF = 13  # 1.0 once the grain has left a bed contact (the flight is then a hop)
 CONTACTS_SINCE_SALTATION = 14
 WRAPS = 15  # periods crossed: unwrapped x = X + WRAPS * L
-N_STATE = 16
+COLLISIONS_IN_HOP = 16  # grain-grain collisions since the take-off
+REENTRAINED = 17  # 1.0 when the grain was re-entrained during the current step
+N_STATE = 18
 
 # --- one row per recorded hop (MODEL.md §10) ------------------------------------------------------
 HOP_FIELDS = (
     "length", "height", "max_height", "duration", "takeoff_x", "takeoff_y", "landing_x", "landing_y",
     "u_in", "v_in", "u_out", "v_out", "alpha_takeoff", "alpha_landing", "stage", "particle", "landing_time",
+    "grain_collisions",
 )
 (H_LENGTH, H_HEIGHT, H_MAX_HEIGHT, H_DURATION, H_TAKEOFF_X, H_TAKEOFF_Y, H_LANDING_X, H_LANDING_Y,
- H_U_IN, H_V_IN, H_U_OUT, H_V_OUT, H_ALPHA_TAKEOFF, H_ALPHA_LANDING, H_STAGE, H_PARTICLE, H_LANDING_T) = range(17)
+ H_U_IN, H_V_IN, H_U_OUT, H_V_OUT, H_ALPHA_TAKEOFF, H_ALPHA_LANDING, H_STAGE, H_PARTICLE, H_LANDING_T,
+ H_GRAIN_COLLISIONS) = range(18)
 N_HOP = len(HOP_FIELDS)
 
 STAGE_SPINUP, STAGE_PILOT, STAGE_GROUP = 0, 1, 2
 STAGE_NAMES = ("pilot_spinup", "pilot", "group")
 
 # --- one row per virtual grain of the temporarily-set bed -----------------------------------------
-VIRTUAL_FIELDS = ("time", "x", "y", "particle")
-VG_T, VG_X, VG_Y, VG_PARTICLE = range(4)
-N_VIRTUAL = 4
+VIRTUAL_FIELDS = ("time", "x", "y", "particle", "stage")
+VG_T, VG_X, VG_Y, VG_PARTICLE, VG_STAGE = range(5)
+N_VIRTUAL = 5
 
 # --- counters (int64) ----------------------------------------------------------------------------
 COUNTER_NAMES = ("bed_contacts", "grain_collisions", "depositions", "steps", "hops_in_buffer",
                  "virtual_grains_in_buffer", "contact_events", "deposited_by_speed",
-                 "deposited_by_contacts", "deposited_in_pocket")
+                 "deposited_by_contacts", "deposited_in_pocket", "records_dropped")
 (C_BED_CONTACTS, C_GRAIN_COLLISIONS, C_DEPOSITIONS, C_STEPS, C_HOPS, C_VIRTUAL, C_CONTACT_EVENTS,
- C_DEP_SPEED, C_DEP_CONTACTS, C_DEP_POCKET) = range(10)
+ C_DEP_SPEED, C_DEP_CONTACTS, C_DEP_POCKET, C_DROPPED) = range(11)
 N_COUNTERS = len(COUNTER_NAMES)
 
 # --- time-weighted totals (float64) -------------------------------------------------------------

@@ -42,7 +42,8 @@ def bin_grains(state, period, n_cells, cell_start, order, cell_of):
 
 @kernel
 def overlapping_pairs(state, period, diameter, n_cells, cell_start, order, cell_of, pairs):
-    """Write the overlapping pairs (i, j) into ``pairs`` and return how many (cell-list search)."""
+    """Write the overlapping pairs (i, j) into ``pairs`` and return how many there are (cell-list
+    search); a count larger than ``pairs`` holds means the excess was not written."""
     bin_grains(state, period, n_cells, cell_start, order, cell_of)
     count = 0
     limit = diameter * diameter
@@ -52,15 +53,17 @@ def overlapping_pairs(state, period, diameter, n_cells, cell_start, order, cell_
             i = order[a]
             for b in range(a + 1, cell_start[c + 1]):
                 j = order[b]
-                if _overlap(state, i, j, period, limit) and count < pairs.shape[0]:
-                    pairs[count, 0] = i
-                    pairs[count, 1] = j
+                if _overlap(state, i, j, period, limit):
+                    if count < pairs.shape[0]:
+                        pairs[count, 0] = i
+                        pairs[count, 1] = j
                     count += 1
             for b in range(cell_start[nxt], cell_start[nxt + 1]):
                 j = order[b]
-                if _overlap(state, i, j, period, limit) and count < pairs.shape[0]:
-                    pairs[count, 0] = i
-                    pairs[count, 1] = j
+                if _overlap(state, i, j, period, limit):
+                    if count < pairs.shape[0]:
+                        pairs[count, 0] = i
+                        pairs[count, 1] = j
                     count += 1
     return count
 

@@ -17,7 +17,7 @@ from .grain_contacts import resolve_grain_collisions
 from .flow_lookup import flow_velocity
 from .jit import kernel
 from .layout import (C_HOPS, C_STEPS, C_VIRTUAL, MAX_CONTACTS_PER_STEP, T_ABOVE, T_BELOW, T_TIME, T_U_TIME,
-                     U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START, RECORDS_PER_GRAIN_STEP)
+                     REENTRAINED, U, V, WRAPS, X, X_START, Y, Y_MAX, Y_START, RECORDS_PER_GRAIN_STEP)
 
 
 @kernel
@@ -50,6 +50,7 @@ def advance(state, n_steps, t_start, dt, stage, flow_y0, flow_inverse_dy, flow_u
             v0 = state[i, V]
             state[i, X_START] = x0
             state[i, Y_START] = y0
+            state[i, REENTRAINED] = 0.0
             x1, y1, u1, v1 = rk4_step(x0, y0, u0, v0, dt, flow_y0, flow_inverse_dy, flow_u, consts)
             if y1 > consts.bed_reach_top and y0 > consts.bed_reach_top:
                 state[i, X] = x1  # in free flight, well above any bed grain

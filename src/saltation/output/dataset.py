@@ -10,7 +10,7 @@ import numpy as np
 import xarray as xr
 
 from .. import provenance
-from ..beds.temporarily_set import count_virtual_grain_overlaps
+from ..beds.virtual_grain_overlaps import count_virtual_grain_overlaps
 from ..impl import layout
 from ..simulation import SimulationResult, StageResult, saltation_mask
 
@@ -34,11 +34,13 @@ HOP_VARIABLES = {
     "alpha_landing": ("alpha_landing", "rad", "contact angle alpha of the landing contact (eq. 6)"),
     "particle": ("hop_particle", "1", "index of the grain within its stage"),
     "landing_time": ("landing_time", "s", "simulated time of the landing contact within its stage"),
+    "grain_collisions": ("hop_grain_collisions", "1", "grain-grain collisions of the grain during the hop"),
 }
 
 COUNTERS = {
     "bed_contacts": "bed contacts",
-    "contact_events": "time steps with at least one bed contact (hop ends)",
+    "contact_events": "bed-contact events: a grain's contacts within one move (a step or the carry-on after a "
+                      "grain collision) count once; each ends a hop",
     "grain_collisions": "grain-grain collisions",
     "depositions": "depositions (trapped grains re-entrained)",
     "deposited_by_speed": "depositions: speed after contact below v_dep",
@@ -105,7 +107,7 @@ def build_dataset(result: SimulationResult) -> xr.Dataset:
     hops = np.concatenate(hop_blocks) if hop_blocks else np.zeros((0, layout.N_HOP))
     for fld, (name, units, long_name) in HOP_VARIABLES.items():
         column = layout.HOP_FIELDS.index(fld)
-        ds[name] = (("hop",), hops[:, column].astype(np.float64 if fld != "particle" else np.int32),
+        ds[name] = (("hop",), hops[:, column].astype(np.int32 if fld in ("particle", "grain_collisions") else np.float64),
                     {"units": units, "long_name": long_name})
     ds["hop_stage"] = (("hop",), hops[:, layout.H_STAGE].astype(np.int8),
                        {"long_name": "run stage of the hop", "flag_values": np.array([0, 1, 2], dtype=np.int8),
@@ -153,22 +155,19 @@ def build_dataset(result: SimulationResult) -> xr.Dataset:
     ds["pilot_spinup_time"] = ((), float(result.pilot.spinup_time), {"units": "s", "long_name": "simulated time of the pilot spin-up"})
 
     # --- virtual grains (temporarily-set bed) and their overlaps (Fig. 6) ---
-    vg_blocks, vg_stage = [], []
-    for k, st in enumerate(stages):
-        if st is not None:
-            block = st.tracker.virtual_records()
-            vg_blocks.append(block)
-            vg_stage.append(np.full(len(block), k, dtype=np.int8))
+    vg_blocks = [st.tracker.virtual_records() for st in stages if st is not None]
     vg = np.concatenate(vg_blocks) if vg_blocks else np.zeros((0, layout.N_VIRTUAL))
-    vst = np.concatenate(vg_stage) if vg_stage else np.zeros(0, dtype=np.int8)
+    vst = vg[:, layout.VG_STAGE].astype(np.int8)
     ds["virtual_grain_time"] = (("virtual_grain",), vg[:, layout.VG_T], {"units": "s", "long_name": "time a virtual bed grain was placed"})
     ds["virtual_grain_x"] = (("virtual_grain",), vg[:, layout.VG_X], {"units": "m", "long_name": "virtual bed grain centre x"})
     ds["virtual_grain_y"] = (("virtual_grain",), vg[:, layout.VG_Y], {"units": "m", "long_name": "virtual bed grain centre height"})
-    ds["virtual_grain_stage"] = (("virtual_grain",), vst, {"long_name": "stage index (0 pilot, 1 group)"})
+    ds["virtual_grain_stage"] = (("virtual_grain",), vst,
+                                  {"long_name": "run stage of the contact", "flag_values": np.array([0, 1, 2], dtype=np.int8),
+                                   "flag_meanings": " ".join(layout.STAGE_NAMES)})
     overlaps = np.zeros(2, dtype=np.int64)
     overlapping = np.zeros(2, dtype=np.int64)
-    for k in range(2):
-        sel = vg[vst == k]
+    for k, code in enumerate((layout.STAGE_PILOT, layout.STAGE_GROUP)):
+        sel = vg[vst == code]
         if len(sel):
             order = np.argsort(sel[:, layout.VG_T], kind="stable")
             sel = sel[order]
@@ -266,8 +265,9 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
     for name, (value, units, long_name) in scalars.items():
         ds[name] = ((), value, {"units": units, "long_name": long_name})
     history = coupled.history
-    for key, units, long_name in (("change", "1", "largest change of U(y) in this iteration relative to u*"),
-                                  ("bed_shear_fraction", "1", "fluid bed shear / total at the bed"),
+    for key, units, long_name in (("change", "1", "largest difference between the flow of the iteration's run and the flow its drag "
+                                              "implies, relative to u*"),
+                                  ("bed_shear_fraction", "1", "fluid shear at the bed / total shear at the bed"),
                                   ("saltations", "1", "saltations of the iteration's run"),
                                   ("mean_length", "m", "mean saltation length of the iteration's run"),
                                   ("mean_height", "m", "mean saltation height of the iteration's run"),

@@ -1,0 +1,78 @@
+"""The procedure of MODEL.md §7: placement, the rebound sample, trapping, convergence."""
+
+import numpy as np
+import pytest
+
+from saltation.beds import build_bed
+from saltation.impl import layout
+from saltation.parameters import RunParameters
+from saltation.simulation import has_converged, initial_group_state, simulate
+
+from conftest import quick_params
+
+
+@pytest.fixture(scope="module")
+def run():
+    return simulate(quick_params(bed_model="irregular", shields=0.3, seed=5, group_max_time=1.0))
+
+
+def test_group_grains_start_clear_of_the_bed_and_of_each_other(run):
+    params = run.params
+    rng = np.random.default_rng(3)
+    state = initial_group_state(params, run.bed, run.pilot.tracker, 40, rng)
+    d = params.grain_diameter
+    assert np.all(state[:, 1] > run.bed.surface_height(state[:, 0]))
+    dx = state[:, None, 0] - state[None, :, 0]
+    dx -= params.domain_length * np.floor(dx / params.domain_length + 0.5)
+    gap = np.hypot(dx, state[:, None, 1] - state[None, :, 1]) + np.eye(40) * 1e9
+    assert gap.min() >= d
+
+
+def test_group_stage_launches_from_the_pilots_saltation_rebounds(run):
+    hops = run.pilot.tracker.hop_records()
+    pilot = hops[hops[:, layout.H_STAGE] == layout.STAGE_PILOT]
+    saltations = pilot[pilot[:, layout.H_HEIGHT] >= 0.1 * run.params.grain_diameter]
+    group = run.group.tracker
+    assert group.n_launch == len(saltations)
+    np.testing.assert_array_equal(group.launch_v, saltations[:, layout.H_V_OUT])
+
+
+def test_the_irregular_bed_is_measured_from_its_mean_height(rng):
+    bed = build_bed(RunParameters(bed_model="irregular"), rng)
+    assert abs(bed.grains_y.mean()) < 1e-15
+
+
+def test_a_grain_is_deposited_at_its_fiftieth_contact_without_a_saltation():
+    from test_contacts_in_step import D, DT, move, tracker_for
+
+    tracker = tracker_for("regular", [[0.0, 0.0, 0.0, 0.0]])
+    tracker.state[0, layout.CONTACTS_SINCE_SALTATION] = 48
+    move(tracker, 0, (10 * D, D + 0.5 * DT), (10 * D, D - 0.5 * DT), (0.0, -1.0), (0.0, -1.0))
+    assert tracker.counter("depositions") == 0  # the 49th contact
+    tracker.state[0, layout.Y_MAX] = tracker.state[0, layout.TAKEOFF_Y]  # a micro-hop: no saltation
+    move(tracker, 0, (12 * D, D + 0.5 * DT), (12 * D, D - 0.5 * DT), (0.0, -1.0), (0.0, -1.0))
+    assert tracker.counter("deposited_by_contacts") == 1  # the 50th
+
+
+def test_a_saltation_resets_the_contact_count():
+    from test_contacts_in_step import D, DT, move, tracker_for
+
+    tracker = tracker_for("regular", [[0.0, 0.0, 0.0, 0.0]])
+    move(tracker, 0, (10 * D, D + 0.5 * DT), (10 * D, D - 0.5 * DT), (0.0, -1.0), (0.0, -1.0))
+    tracker.state[0, layout.CONTACTS_SINCE_SALTATION] = 48
+    tracker.state[0, layout.Y_MAX] = 2 * D  # a hop of height d ≥ 0.1 d
+    move(tracker, 0, (12 * D, D + 0.5 * DT), (12 * D, D - 0.5 * DT), (0.0, -1.0), (0.0, -1.0))
+    assert tracker.state[0, layout.CONTACTS_SINCE_SALTATION] == 1
+    assert tracker.counter("depositions") == 0
+
+
+def trace(*means, saltations=10**6):
+    return [dict(saltations=saltations, mean_length=m, mean_height=m) for m in means]
+
+
+def test_convergence_needs_the_target_and_steady_means_over_the_last_checkpoints():
+    params = RunParameters(convergence_tolerance=0.01, convergence_checkpoints=3, group_target_saltations=1000)
+    assert has_converged(trace(1.0, 1.001, 1.002, 1.003), params)
+    assert not has_converged(trace(1.0, 1.001, 1.05, 1.051), params)  # a jump inside the window
+    assert not has_converged(trace(1.0, 1.001, 1.002), params)  # too few checkpoints
+    assert not has_converged(trace(1.0, 1.0, 1.0, 1.0, saltations=999), params)  # too few saltations
