@@ -67,7 +67,7 @@ numerics:                          # MODEL.md §7, §10; chosen for the 15-minut
 
 sweep:                             # Figs. 9-13, Table-2 coefficients
   shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]
-  seeds: 5                         # seeds 1..n per (bed model, Shields number)
+  seeds: 7                         # seeds 1..n per (bed model, Shields number); 7 keeps every SE of Figs. 10-11 below 2 %
 
 calibration:                       # Figs. 7-8, MODEL.md §5
   shields: 0.23
