@@ -1,0 +1,122 @@
+"""The SLURM profile (workflow/profiles/slurm) and what it relies on in the rules, without Slurm:
+the profile parses as Snakemake reads profiles, names only real options, and every rule that runs
+something declares `threads`, `mem_mb` and `runtime` and nothing cluster-specific. The proof
+against a real Slurm is scripts/slurm_proof.sh (README, "Running on a cluster (SLURM)").
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+PROFILE = REPO / "workflow" / "profiles" / "slurm" / "config.yaml"
+TINY = REPO / "tests" / "workflow_config" / "tiny.yaml"
+
+
+def test_profile_is_yaml_for_the_slurm_executor():
+    profile = yaml.safe_load(PROFILE.read_text())
+    assert profile["executor"] == "slurm"
+    assert isinstance(profile["jobs"], int) and profile["jobs"] >= 1
+    assert profile["latency-wait"] >= 5
+    assert profile["rerun-incomplete"] is True
+    resources = profile["default-resources"]
+    assert {"mem_mb", "runtime"} <= set(resources)
+    # The account and partition are placeholders for the user to fill in, not values that would
+    # be sent to somebody else's cluster.
+    assert not any(k in resources for k in ("slurm_account", "slurm_partition"))
+    text = PROFILE.read_text()
+    assert re.search(r"#\s*slurm_account:", text) and re.search(r"#\s*slurm_partition:", text)
+
+
+def test_profile_parses_like_snakemake_reads_it():
+    from snakemake.profiles import ProfileConfigFileParser
+
+    with open(PROFILE) as fh:
+        parsed = ProfileConfigFileParser().parse(fh)
+    assert parsed["executor"] == "slurm"
+    assert "mem_mb=1000" in parsed["default-resources"]
+
+
+def test_profile_names_only_real_snakemake_options():
+    from snakemake.cli import get_argument_parser
+
+    options = {s[2:] for action in get_argument_parser()._actions for s in action.option_strings
+               if s.startswith("--")}
+    profile = yaml.safe_load(PROFILE.read_text())
+    # slurm-* options exist only with the plugin installed (the 'cluster' extra)
+    unknown = [k for k in profile if k not in options and not k.startswith("slurm-")]
+    assert not unknown, f"not Snakemake options: {unknown}"
+
+
+# Rules as Snakemake itself parses them (threads and resources as declared, before any default or
+# profile is applied). In a subprocess: loading a workflow changes the working directory.
+_PROBE = """
+import json, sys
+from pathlib import Path
+from snakemake.api import SnakemakeApi
+from snakemake.settings.types import ConfigSettings, OutputSettings, ResourceSettings
+repo, tiny = Path(sys.argv[1]), Path(sys.argv[2])
+with SnakemakeApi(OutputSettings(quiet={"all"})) as api:
+    wf = api.workflow(snakefile=repo / "Snakefile", workdir=repo, resource_settings=ResourceSettings(),
+                      config_settings=ConfigSettings(configfiles=[tiny]))
+    rules = []
+    for rule in wf._workflow.rules:
+        info = rule.ruleinfo
+        declared = dict(info.resources[1]) if info.resources else {}
+        rules.append({"name": rule.name, "norun": bool(rule.norun), "threads": info.threads,
+                      "resources": sorted(declared)})
+print("RULES" + json.dumps(rules))
+"""
+
+
+@pytest.fixture(scope="module")
+def rules():
+    env = dict(os.environ, NUMBA_NUM_THREADS="1")
+    proc = subprocess.run([sys.executable, "-c", _PROBE, str(REPO), str(TINY)], capture_output=True,
+                          text=True, timeout=300, env=env, cwd=REPO)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    line = next(l for l in proc.stdout.splitlines() if l.startswith("RULES"))
+    return json.loads(line[len("RULES"):])
+
+
+def test_every_rule_declares_threads_mem_and_runtime(rules):
+    running = [r for r in rules if not r["norun"]]
+    assert {"simulate", "compile_engine", "claims"} <= {r["name"] for r in running}
+    missing = {r["name"]: [k for k in ("threads", "mem_mb", "runtime")
+                           if (r["threads"] is None if k == "threads" else k not in r["resources"])]
+               for r in running}
+    assert not {k: v for k, v in missing.items() if v}, f"rules lacking declarations: {missing}"
+
+
+def test_no_rule_declares_cluster_settings(rules):
+    cluster_specific = {r["name"]: [k for k in r["resources"] if k.startswith("slurm") or k in
+                                    ("partition", "account", "qos", "constraint", "clusters")]
+                        for r in rules}
+    assert not {k: v for k, v in cluster_specific.items() if v}
+
+
+def test_dry_run_through_the_profile_when_the_plugin_is_installed(tmp_path):
+    pytest.importorskip("snakemake_executor_plugin_slurm")
+    shutil.copy(REPO / "Snakefile", tmp_path)
+    shutil.copy(REPO / "config.yaml", tmp_path)
+    shutil.copytree(REPO / "workflow", tmp_path / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--workflow-profile", "workflow/profiles/slurm",
+                           "--configfile", str(TINY)],
+                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0, out[-4000:]
+    tiny = yaml.safe_load(TINY.read_text())
+    sims = 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"] \
+        + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
+    assert re.search(rf"^simulate\s+{sims}$", out, re.M), out[-3000:]
+    # README: simulations + 15 other jobs (compile, 4 datasets, 8 figures, claims, provenance) + all
+    assert re.search(rf"^total\s+{sims + 16}$", out, re.M), out[-3000:]
