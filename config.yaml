@@ -89,7 +89,7 @@ analysis:
     near_bed_band_over_d: 0.1
   velocity_pdf:                    # Fig. 13, bins of the vertical contact speed in m/s
     min: -0.4
-    max: 1.2
+    max: 1.6
     bin_width: 0.02
     mode_smoothing_bins: 1.5
   claims:                          # thresholds that turn the paper's words into numbers (README)

@@ -325,3 +325,11 @@ def test_lint_suggests_nothing_but_software_environments(study):
     # The software is this repository's package and its pinned extras (pip install -e '.[workflow]'),
     # not a per-rule conda environment.
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
+
+
+def test_engine_kernels_release_the_gil():
+    """The simulation jobs share the Snakemake process (threads); without nogil they would run one
+    at a time."""
+    from saltation.impl.jit import JIT_FLAGS
+
+    assert JIT_FLAGS.get("nogil") is True

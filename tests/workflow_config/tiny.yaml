@@ -87,7 +87,7 @@ analysis:
     near_bed_band_over_d: 0.1
   velocity_pdf:
     min: -0.4
-    max: 1.2
+    max: 1.6
     bin_width: 0.02
     mode_smoothing_bins: 1.5
   claims:

@@ -150,4 +150,5 @@ def setup_matplotlib():
 
 
 def figure_note(fig, text):
-    fig.text(0.01, 0.005, text, fontsize=6.5, color="0.35", ha="left", va="bottom")
+    # Below everything (saved with bbox_inches="tight", so the figure grows to hold it).
+    fig.text(0.01, -0.01, text, fontsize=6.5, color="0.35", ha="left", va="top")
