@@ -65,6 +65,12 @@ numerics:                          # MODEL.md §7, §10; chosen for the 15-minut
   height_max_over_d: 12.0
   flow_table_points: 4001
 
+mixed_flow:                        # MODEL.md §8. For the mixed-flow runs of Fig. 12 (a later issue); the
+  fluid_density: 1000.0            # clear-water runs do not receive these, so changing them reruns nothing yet
+  coupling_relaxation: 0.5
+  coupling_tolerance: 0.02
+  coupling_max_iterations: 12
+
 sweep:                             # Figs. 9-13, Table-2 coefficients
   shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]
   seeds: 7                         # seeds 1..n per (bed model, Shields number); 7 keeps every SE of Figs. 10-11 below 2 %

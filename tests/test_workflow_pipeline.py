@@ -275,12 +275,14 @@ def test_new_shields_number_adds_only_its_jobs(study, tiny):
 
 def test_figure_code_change_reruns_only_that_figure(study):
     script = study / "workflow/scripts/fig10_saltation_length.py"
-    original = script.read_text()
+    original, stat = script.read_text(), script.stat()
     try:
         script.write_text(original + "\n# a change to the figure code\n")
         jobs = planned_jobs(study, "--configfile", "tiny.yaml")
     finally:
+        # Snakemake judges a script by its modification time: restore that too.
         script.write_text(original)
+        os.utime(script, ns=(stat.st_atime_ns, stat.st_mtime_ns))
     assert set(jobs) - {"all"} == {"fig10_saltation_length"}, jobs
 
 
@@ -333,3 +335,10 @@ def test_engine_kernels_release_the_gil():
     from saltation.impl.jit import JIT_FLAGS
 
     assert JIT_FLAGS.get("nogil") is True
+
+
+def test_mixed_flow_keys_rerun_nothing_yet(study):
+    """They reach only the mixed-flow runs of a later issue; the clear-water runs must not redo."""
+    cfg = variant(study, "coupling", lambda c: c["mixed_flow"].update(coupling_tolerance=0.01))
+    jobs = planned_jobs(study, "--configfile", cfg)
+    assert set(jobs) - {"all", "provenance"} == set(), jobs

@@ -86,3 +86,8 @@ def test_unknown_figure_selection(workdir):
 def test_unknown_calibration_case_in_a_figure(workdir):
     assert_rejected(run_with(workdir, lambda c: c["figures"].update(fig07_cases=["regular-e0.90-f0.40"])), workdir,
                     "config key 'figures.fig07_cases'")
+
+
+def test_bad_mixed_flow_value(workdir):
+    assert_rejected(run_with(workdir, lambda c: c["mixed_flow"].update(coupling_relaxation=0)), workdir,
+                    "['mixed_flow']['coupling_relaxation']")

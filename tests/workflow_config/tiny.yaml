@@ -55,6 +55,11 @@ numerics:
   height_bin_over_d: 0.05
   height_max_over_d: 12.0
   flow_table_points: 4001
+mixed_flow:
+  fluid_density: 1000.0
+  coupling_relaxation: 0.5
+  coupling_tolerance: 0.02
+  coupling_max_iterations: 12
 sweep:
   shields:
   - 0.15

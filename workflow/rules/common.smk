@@ -164,6 +164,12 @@ def _check_config():
         except ParameterError as err:
             key = _engine_key_sources(case, bed, index).get(err.name, err.name)
             raise WorkflowError(f"config key '{key}' (run {case}/{bed}/tau-{tau}): {err}") from None
+    # The mixed-flow keys reach no run yet; check them on one run so a bad value fails now.
+    try:
+        RunParameters.from_dict({**run_parameters(*checks[0][:4]), **config["mixed_flow"], "mixed_flow": True})
+    except ParameterError as err:
+        key = f"mixed_flow.{err.name}" if err.name in config["mixed_flow"] else err.name
+        raise WorkflowError(f"config key '{key}' (mixed-flow check): {err}") from None
 
 
 _check_config()

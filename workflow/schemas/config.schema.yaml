@@ -262,6 +262,31 @@ properties:
     - height_bin_over_d
     - height_max_over_d
     - flow_table_points
+  mixed_flow:
+    type: object
+    additionalProperties: false
+    description: MODEL.md section 8, passed only to mixed-flow runs
+    properties:
+      fluid_density:
+        type: number
+        exclusiveMinimum: 0
+        description: rho, kg m-3
+      coupling_relaxation:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+      coupling_tolerance:
+        type: number
+        exclusiveMinimum: 0
+        description: in u*
+      coupling_max_iterations:
+        type: integer
+        minimum: 1
+    required:
+    - fluid_density
+    - coupling_relaxation
+    - coupling_tolerance
+    - coupling_max_iterations
   sweep:
     type: object
     additionalProperties: false
@@ -445,6 +470,7 @@ required:
 - hops
 - bed_models
 - numerics
+- mixed_flow
 - sweep
 - calibration
 - analysis
