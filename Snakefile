@@ -20,6 +20,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/mixed_flow.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/archive.smk"
 

@@ -65,11 +65,15 @@ numerics:                          # MODEL.md §7, §10; chosen for the 15-minut
   height_max_over_d: 12.0
   flow_table_points: 4001
 
-mixed_flow:                        # MODEL.md §8. For the mixed-flow runs of Fig. 12 (a later issue); the
-  fluid_density: 1000.0            # clear-water runs do not receive these, so changing them reruns nothing yet
-  coupling_relaxation: 0.5
-  coupling_tolerance: 0.02
+mixed_flow:                        # MODEL.md §8: the two-way coupled runs behind Fig. 12 and the corrected
+  fluid_density: 1000.0            # Figs. 10-11, one per (bed model, sweep Shields number, seed 1..seeds).
+  coupling_relaxation: 0.5         # Only those runs receive this section: changing it reruns nothing else.
+  coupling_tolerance: 0.02         # in u*: largest |U_run - U_implied| at which the coupling has converged
   coupling_max_iterations: 12
+  seeds: 2                         # each coupled run is 4-12 whole runs; the ratio is paired within a run
+  numerics:                        # overrides of `numerics` for every coupling iteration
+    group_target_saltations: 10000
+    group_max_time: 60.0
 
 sweep:                             # Figs. 9-13, Table-2 coefficients
   shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]

@@ -27,7 +27,8 @@ TINY = REPO / "tests" / "workflow_config" / "tiny.yaml"
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 FIGURES = ["fig04_bed_elevation", "fig05_normal_deviation", "fig07_existence_temporarily_regular",
            "fig08_existence_regular_irregular", "fig09_contact_velocities", "fig10_saltation_length",
-           "fig11_saltation_height", "fig13_vertical_velocity_pdfs"]
+           "fig11_saltation_height", "fig13_vertical_velocity_pdfs", "fig12_correction_ratio",
+           "fig10_saltation_length_corrected", "fig11_saltation_height_corrected"]
 BEDS = ["temporarily_set", "regular", "irregular"]
 
 
@@ -222,7 +223,7 @@ def test_archive(study):
     for fig in FIGURES:
         assert f"figures/{fig}.png" in members and f"figures/{fig}.pdf" in members
     sums = [line.split("  ", 1) for line in members["SHA256SUMS"].decode().splitlines()]
-    assert len(sums) >= 4 + 2 * len(FIGURES) + 4
+    assert len(sums) >= 5 + 2 * len(FIGURES) + 4
     for digest, rel in sums:
         assert hashlib.sha256(members[rel]).hexdigest() == digest, rel
     prov = json.loads(members["provenance.json"])
@@ -242,8 +243,9 @@ def test_bed_coefficient_change_reruns_only_that_bed(study, tiny):
     cfg = variant(study, "irregular_e", lambda c: c["bed_models"]["irregular"].update(bed_restitution_tangential=0.5))
     jobs = planned_jobs(study, "--configfile", cfg)
     sims = simulate_outputs(jobs)
-    assert len(sims) == len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"]
-    assert all(s.startswith("results/runs/sweep/irregular/") for s in sims), sims
+    n_tau = len(tiny["sweep"]["shields"])
+    assert len(sims) == n_tau * (tiny["sweep"]["seeds"] + tiny["mixed_flow"]["seeds"])
+    assert all(s.startswith(("results/runs/sweep/irregular/", "results/runs/mixed/irregular/")) for s in sims), sims
     # the calibration runs set their own (e, f); the bed geometry does not depend on e
     assert "existence_density" not in jobs and "bed_elevation" not in jobs
     assert {"saltation_statistics", "velocity_pdfs", "fig10_saltation_length", "fig13_vertical_velocity_pdfs",
@@ -259,7 +261,8 @@ def test_bed_geometry_change_reruns_the_irregular_runs_and_figs_4_5(study, tiny)
     sims = simulate_outputs(jobs)
     assert sims and all("/irregular/" in s for s in sims)
     n_calib_irregular = sum(c["bed_model"] == "irregular" for c in tiny["calibration"]["cases"])
-    assert len(sims) == (len(tiny["sweep"]["shields"]) + n_calib_irregular) * tiny["sweep"]["seeds"]
+    n_tau = len(tiny["sweep"]["shields"])
+    assert len(sims) == (n_tau + n_calib_irregular) * tiny["sweep"]["seeds"] + n_tau * tiny["mixed_flow"]["seeds"]
     assert {"bed_elevation", "fig04_bed_elevation", "fig05_normal_deviation", "existence_density"} <= set(jobs)
 
 
@@ -267,8 +270,10 @@ def test_new_shields_number_adds_only_its_jobs(study, tiny):
     cfg = variant(study, "more_tau", lambda c: c["sweep"]["shields"].append(0.2))
     jobs = planned_jobs(study, "--configfile", cfg)
     sims = simulate_outputs(jobs)
-    expected = sorted(f"results/runs/sweep/{b}/tau-0.2/seed-{s}.nc" for b in BEDS
-                      for s in range(1, tiny["sweep"]["seeds"] + 1))
+    expected = sorted([f"results/runs/sweep/{b}/tau-0.2/seed-{s}.nc" for b in BEDS
+                       for s in range(1, tiny["sweep"]["seeds"] + 1)]
+                      + [f"results/runs/mixed/{b}/tau-0.2/seed-{s}.nc" for b in BEDS
+                         for s in range(1, tiny["mixed_flow"]["seeds"] + 1)])
     assert sims == expected
     assert "existence_density" not in jobs and "bed_elevation" not in jobs
 
@@ -302,7 +307,8 @@ def test_engine_change_reruns_every_simulation(study, tiny, tmp_path):
         fh.write("\n# an engine change\n")
     env = {"PYTHONPATH": str(engine) + os.pathsep + os.environ.get("PYTHONPATH", "")}
     jobs = planned_jobs(study, "--configfile", "tiny.yaml", env=env)
-    n_runs = 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"] + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
+    n_runs = (3 * len(tiny["sweep"]["shields"]) * (tiny["sweep"]["seeds"] + tiny["mixed_flow"]["seeds"])
+              + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"])
     assert len(simulate_outputs(jobs)) == n_runs
     assert "compile_engine" in jobs and "bed_elevation" in jobs
 
@@ -337,8 +343,38 @@ def test_engine_kernels_release_the_gil():
     assert JIT_FLAGS.get("nogil") is True
 
 
-def test_mixed_flow_keys_rerun_nothing_yet(study):
-    """They reach only the mixed-flow runs of a later issue; the clear-water runs must not redo."""
+def test_coupling_keys_rerun_only_the_mixed_flow_runs_and_what_reads_them(study, tiny):
     cfg = variant(study, "coupling", lambda c: c["mixed_flow"].update(coupling_tolerance=0.01))
     jobs = planned_jobs(study, "--configfile", cfg)
-    assert set(jobs) - {"all", "provenance"} == set(), jobs
+    sims = simulate_outputs(jobs)
+    assert len(sims) == 3 * len(tiny["sweep"]["shields"]) * tiny["mixed_flow"]["seeds"]
+    assert all(s.startswith("results/runs/mixed/") for s in sims), sims
+    assert set(jobs) - {"all", "provenance"} == {"simulate", "mixed_flow_correction", "fig12_correction_ratio",
+                                                  "fig10_saltation_length_corrected", "fig11_saltation_height_corrected",
+                                                  "claims"}, jobs
+
+
+def test_mixed_flow_runs_and_correction_dataset(study, tiny):
+    with xr.open_dataset(study / "results/runs/mixed/regular/tau-0.3/seed-1.nc") as run:
+        assert run.attrs["flow_profile"] == "mixed_flow"
+        assert run.attrs["param_mixed_flow"] == 1
+        assert run.sizes["coupling_iteration"] >= 1
+        for name in ("clear_water_flow_velocity", "fluid_shear_stress", "particle_drag_on_flow_grid",
+                     "fluid_bed_shear_fraction", "coupling_change", "coupling_mean_length"):
+            assert name in run.variables, name
+    with xr.open_dataset(study / "results/datasets/mixed_flow_correction.nc") as ds:
+        assert ds.sizes["bed_model"] == 3 and ds.sizes["shields"] == len(tiny["sweep"]["shields"])
+        for name in ("ratio_saltation_length", "ratio_saltation_height", "ratio_impact_velocity_u",
+                     "ratio_rebound_velocity_v", "fluid_bed_shear_fraction"):
+            values = ds[name].values
+            assert np.isfinite(values).all() and (values > 0).all(), name
+            assert ds[name].attrs["units"] == "1"
+        # the grains take momentum from the flow: less fluid shear at the bed, slower flow near it
+        assert (ds["fluid_bed_shear_fraction"].values < 1).all()
+        near = ds["height"].values <= 2 * float(ds.attrs["grain_diameter"])
+        assert (ds["flow_velocity_mixed"].values[..., near] <= ds["flow_velocity_clear"].values[..., near] + 1e-9).all()
+        # the corrected values are the clear-water means times the ratio
+        np.testing.assert_allclose(ds["saltation_length_corrected"], ds["saltation_length_clear_water"] * ds["ratio_saltation_length"])
+        with xr.open_dataset(study / "results/datasets/saltation_statistics.nc") as clear:
+            np.testing.assert_allclose(ds["saltation_length_clear_water"],
+                                       clear["saltation_length"].sel(flow="clear_water").transpose("bed_model", "shields"))

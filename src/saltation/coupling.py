@@ -21,7 +21,12 @@ import numpy as np
 
 from .flow.mixed_flow import MixedFlowSolution, solve_mixed_flow
 from .flow.profile import FlowProfile, clear_water_profile
-from .simulation import SimulationResult, running_means, simulate
+from .impl import layout
+from .simulation import SimulationResult, saltation_mask, simulate
+
+# the statistics whose mixed-flow / clear-water ratio the study reports (Fig. 12)
+HISTORY_MEANS = {"mean_length": layout.H_LENGTH, "mean_height": layout.H_HEIGHT, "mean_u_in": layout.H_U_IN,
+                 "mean_v_in": layout.H_V_IN, "mean_u_out": layout.H_U_OUT, "mean_v_out": layout.H_V_OUT}
 
 
 @dataclass
@@ -57,11 +62,12 @@ def run_coupled(params, progress=None) -> CoupledResult:
         change = float(np.max(np.abs(solution.profile.velocity - flow.velocity)) / ustar)
         relaxed = (1 - params.coupling_relaxation) * flow.velocity + params.coupling_relaxation * solution.profile.velocity
         stage = result.group if result.group is not None else result.pilot
-        n, mean_length, mean_height = running_means(stage.tracker.hop_records(), params)
+        hops = stage.tracker.hop_records()
+        salt = hops[saltation_mask(hops, params)]
+        means = {key: float(salt[:, column].mean()) if len(salt) else float("nan") for key, column in HISTORY_MEANS.items()}
         history.append(dict(iteration=iteration, change=change, bed_shear_fraction=solution.fluid_share_at_bed,
-                            saltations=n, mean_length=mean_length, mean_height=mean_height,
-                            n_grains=result.n_grains, grains_per_area=result.grains_per_area,
-                            wall_time=result.wall_time))
+                            saltations=len(salt), n_grains=result.n_grains, grains_per_area=result.grains_per_area,
+                            wall_time=result.wall_time, **means))
         if change < params.coupling_tolerance:
             converged = True
             break

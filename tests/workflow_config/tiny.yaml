@@ -58,8 +58,12 @@ numerics:
 mixed_flow:
   fluid_density: 1000.0
   coupling_relaxation: 0.5
-  coupling_tolerance: 0.02
-  coupling_max_iterations: 12
+  coupling_tolerance: 0.05
+  coupling_max_iterations: 4
+  seeds: 1
+  numerics:
+    group_target_saltations: 1500
+    group_max_time: 1.0
 sweep:
   shields:
   - 0.15

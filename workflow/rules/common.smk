@@ -17,12 +17,14 @@ from saltation.provenance import engine_source_hash
 
 BED_MODELS = ["temporarily_set", "regular", "irregular"]
 SWEEP_CASE = "sweep"
+MIXED_CASE = "mixed"  # two-way coupled runs (MODEL.md §8) over the sweep's Shields numbers
 RUN_PATTERN = "results/runs/{case}/{bed}/tau-{tau}/seed-{seed}.nc"
 DATASETS = {
     "bed_elevation": "results/datasets/bed_elevation.nc",
     "existence_density": "results/datasets/existence_density_calibration.nc",
     "saltation_statistics": "results/datasets/saltation_statistics.nc",
     "velocity_pdfs": "results/datasets/contact_velocity_pdfs.nc",
+    "mixed_flow_correction": "results/datasets/mixed_flow_correction.nc",
 }
 FIGURES = {
     "fig04_bed_elevation": "Fig. 4",
@@ -33,6 +35,9 @@ FIGURES = {
     "fig10_saltation_length": "Fig. 10",
     "fig11_saltation_height": "Fig. 11",
     "fig13_vertical_velocity_pdfs": "Fig. 13",
+    "fig12_correction_ratio": "Fig. 12",
+    "fig10_saltation_length_corrected": "Fig. 10 (corrected)",
+    "fig11_saltation_height_corrected": "Fig. 11 (corrected)",
 }
 
 # The engine is imported, not an input file, so Snakemake cannot see it change: its hash is a
@@ -45,7 +50,7 @@ COMPILE_FLAG = f"results/.numba-cache/engine-{ENGINE_HASH[:16]}.flag"
 
 
 wildcard_constraints:
-    case=r"sweep|calib-e[0-9.]+-f[0-9.]+",
+    case=r"sweep|mixed|calib-e[0-9.]+-f[0-9.]+",
     bed="|".join(BED_MODELS),
     tau=r"[0-9.]+",
     seed=r"[0-9]+",
@@ -71,6 +76,9 @@ SWEEP_TAU = {tau_label(t): float(t) for t in config["sweep"]["shields"]}
 SWEEP_SEEDS = list(range(1, int(config["sweep"]["seeds"]) + 1))
 CALIB_TAU = float(config["calibration"]["shields"])
 CALIB_SEEDS = list(range(1, int(config["calibration"]["seeds"]) + 1))
+MIXED_SEEDS = list(range(1, int(config["mixed_flow"]["seeds"]) + 1))
+# the engine parameters of the coupling (the rest of the section is workflow layout)
+MIXED_ENGINE_KEYS = ("fluid_density", "coupling_relaxation", "coupling_tolerance", "coupling_max_iterations")
 
 
 def calibration_case_name(entry):
@@ -112,6 +120,11 @@ def run_parameters(case, bed, tau, seed):
     values.update(config["bed_models"][bed])
     if case == SWEEP_CASE:
         shields = SWEEP_TAU[tau]
+    elif case == MIXED_CASE:
+        shields = SWEEP_TAU[tau]
+        values.update({k: config["mixed_flow"][k] for k in MIXED_ENGINE_KEYS})
+        values.update(config["mixed_flow"]["numerics"])
+        values["mixed_flow"] = True
     else:
         matches = [c for c in config["calibration"]["cases"]
                    if calibration_case_name(c) == case and c["bed_model"] == bed]
@@ -123,6 +136,16 @@ def run_parameters(case, bed, tau, seed):
     values.update(bed_model=bed, shields=float(shields), seed=int(seed), group_stage=True,
                   labels={"case": case, "workflow": "gotoh-saltation-study"})
     return canonical(values)
+
+
+def mixed_runs():
+    return [RUN_PATTERN.format(case=MIXED_CASE, bed=b, tau=t, seed=s)
+            for b in BED_MODELS for t in SWEEP_TAU for s in MIXED_SEEDS]
+
+
+def mixed_layout():
+    return canonical({"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
+                      "seeds": list(MIXED_SEEDS)})
 
 
 def sweep_run_path(bed, tau, seed):
@@ -164,12 +187,18 @@ def _check_config():
         except ParameterError as err:
             key = _engine_key_sources(case, bed, index).get(err.name, err.name)
             raise WorkflowError(f"config key '{key}' (run {case}/{bed}/tau-{tau}): {err}") from None
-    # The mixed-flow keys reach no run yet; check them on one run so a bad value fails now.
-    try:
-        RunParameters.from_dict({**run_parameters(*checks[0][:4]), **config["mixed_flow"], "mixed_flow": True})
-    except ParameterError as err:
-        key = f"mixed_flow.{err.name}" if err.name in config["mixed_flow"] else err.name
-        raise WorkflowError(f"config key '{key}' (mixed-flow check): {err}") from None
+    for bed in BED_MODELS:
+        for tau in SWEEP_TAU:
+            try:
+                RunParameters.from_dict(run_parameters(MIXED_CASE, bed, tau, MIXED_SEEDS[0]))
+            except ParameterError as err:
+                if err.name in config["mixed_flow"]:
+                    key = f"mixed_flow.{err.name}"
+                elif err.name in config["mixed_flow"]["numerics"]:
+                    key = f"mixed_flow.numerics.{err.name}"
+                else:
+                    key = _engine_key_sources(SWEEP_CASE, bed).get(err.name, err.name)
+                raise WorkflowError(f"config key '{key}' (run {MIXED_CASE}/{bed}/tau-{tau}): {err}") from None
 
 
 _check_config()

@@ -282,11 +282,31 @@ properties:
       coupling_max_iterations:
         type: integer
         minimum: 1
+      seeds:
+        type: integer
+        minimum: 1
+        description: seeds 1..n of the coupled runs per (bed model, Shields number)
+      numerics:
+        type: object
+        additionalProperties: false
+        description: overrides of `numerics` for the coupled runs
+        properties:
+          group_target_saltations:
+            type: integer
+            minimum: 1
+          group_max_time:
+            type: number
+            exclusiveMinimum: 0
+          pilot_saltations:
+            type: integer
+            minimum: 1
     required:
     - fluid_density
     - coupling_relaxation
     - coupling_tolerance
     - coupling_max_iterations
+    - seeds
+    - numerics
   sweep:
     type: object
     additionalProperties: false

@@ -281,7 +281,28 @@ for name in ("saltation_length", "saltation_height"):
     quality[name] = {b: rel[i] for i, b in enumerate(BEDS)}
 contacts = {f"{b}/{c}": pdf["n_contacts"].sel(bed_model=b, contact=c).values for b in BEDS for c in ("impact", "rebound")}
 few = [(b, float(t)) for b in BEDS for t, n in zip(TAU, low[b]["saltations"]) if n < thr["min_saltations"]]
+# --- the mixed flow (MODEL.md §8): how strongly the grains slow the flow, how the ratio moves ----
+mx = xr.open_dataset(snakemake.input.mixed_flow_correction).load()
+MX_TAU = mx["shields"].values
+mixed = {}
+for b in BEDS:
+    row = {"shields": MX_TAU}
+    for level in (1.0, 2.0):
+        u_m = mx["flow_velocity_mixed"].sel(bed_model=b).interp(height=level * d).values
+        u_c = mx["flow_velocity_clear"].sel(bed_model=b).interp(height=level * d).values
+        row[f"velocity_ratio_at_{level:g}d"] = u_m / u_c
+    for name in ("fluid_bed_shear_fraction", "ratio_saltation_length", "ratio_saltation_height",
+                 "ratio_impact_velocity_u", "ratio_rebound_velocity_v"):
+        row[name] = mx[name].sel(bed_model=b).values
+        row[name + "_se"] = mx[name + "_se"].sel(bed_model=b).values if name + "_se" in mx else None
+    row["length_ratio_trend_rho"] = rho(MX_TAU, row["ratio_saltation_length"])
+    row["height_ratio_trend_rho"] = rho(MX_TAU, row["ratio_saltation_height"])
+    row["iterations_max"] = float(np.nanmax(mx["coupling_iterations"].sel(bed_model=b).values))
+    row["converged_runs"] = int(np.nansum(mx["coupling_converged"].sel(bed_model=b).values * mx.sizes["seed"]))
+    mixed[b] = row
+
 report = {
+    "mixed_flow": {b: {k: _num(v) for k, v in row.items() if v is not None} for b, row in mixed.items()},
     "claims": claims,
     "thresholds": thr,
     "low_shields_regime": {b: {k: _num(v) for k, v in low[b].items()} for b in BEDS},
@@ -337,6 +358,29 @@ lines += ["", "## Statistical quality of the plotted numbers", "",
 for i, t in enumerate(TAU):
     lines.append(f"| {t:g} | " + " | ".join(f"{quality['saltation_length'][b][i]:.2%}" for b in BEDS) + " | "
                  + " | ".join(f"{quality['saltation_height'][b][i]:.2%}" for b in BEDS) + " |")
+lines += ["", "## The mixed flow (MODEL.md §8, Fig. 12)", "",
+          f"Two-way coupled runs ({mx.sizes['seed']} seed(s) per point): the grains' drag is a momentum sink of the flow, "
+          "iterated to convergence with the grain count of the clear-water run. Ratios are mixed / clear water within "
+          "each coupled run. u_mixed / u_clear is the fluid velocity ratio at 1 d and 2 d above the bed datum; "
+          "tau_f,b / rho u*^2 is the fluid share of the bed shear (the rest is carried by the grains).", "",
+          "| bed | tau* | tau_f,b / rho u*^2 | u_mixed / u_clear at 1 d | at 2 d | R_L (length) | R_H (height) |",
+          "|---|---|---|---|---|---|---|"]
+for b in BEDS:
+    r = mixed[b]
+    for i, t in enumerate(MX_TAU):
+        lines.append(f"| {b} | {t:g} | {r['fluid_bed_shear_fraction'][i]:.3f} | {r['velocity_ratio_at_1d'][i]:.3f} | "
+                     f"{r['velocity_ratio_at_2d'][i]:.3f} | {r['ratio_saltation_length'][i]:.3f} | {r['ratio_saltation_height'][i]:.3f} |")
+lines += [""]
+for b in BEDS:
+    r = mixed[b]
+    lines.append(f"- {b}: the grains carry {1 - np.nanmax(r['fluid_bed_shear_fraction']):.0%} to "
+                 f"{1 - np.nanmin(r['fluid_bed_shear_fraction']):.0%} of the bed shear; the flow at 1 d is slowed to "
+                 f"{np.nanmin(r['velocity_ratio_at_1d']):.0%}-{np.nanmax(r['velocity_ratio_at_1d']):.0%} of clear water; "
+                 f"R_L spans {np.nanmin(r['ratio_saltation_length']):.2f}-{np.nanmax(r['ratio_saltation_length']):.2f} "
+                 f"(Spearman rho against tau* {r['length_ratio_trend_rho']:+.2f}), R_H "
+                 f"{np.nanmin(r['ratio_saltation_height']):.2f}-{np.nanmax(r['ratio_saltation_height']):.2f} "
+                 f"(rho {r['height_ratio_trend_rho']:+.2f}); at most {r['iterations_max']:.0f} iterations, "
+                 f"{r['converged_runs']} of {mx.sizes['seed'] * len(MX_TAU)} runs converged.")
 lines += ["", "Contacts behind each PDF of Fig. 13 (all seeds):", "",
           "| tau* | " + " | ".join(contacts) + " |", "|---" * (1 + len(contacts)) + "|"]
 for i, t in enumerate(TAU):

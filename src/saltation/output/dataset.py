@@ -271,13 +271,20 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
                                   ("saltations", "1", "saltations of the iteration's run"),
                                   ("mean_length", "m", "mean saltation length of the iteration's run"),
                                   ("mean_height", "m", "mean saltation height of the iteration's run"),
+                                  ("mean_u_in", "m s-1", "mean streamwise impact velocity of the iteration's saltations"),
+                                  ("mean_v_in", "m s-1", "mean bed-normal impact velocity of the iteration's saltations"),
+                                  ("mean_u_out", "m s-1", "mean streamwise rebound velocity of the iteration's saltations"),
+                                  ("mean_v_out", "m s-1", "mean bed-normal rebound velocity of the iteration's saltations"),
                                   ("grains_per_area", "m-2", "grains per area Meyer-Peter & Mueller asks for in the iteration's flow"),
                                   ("wall_time", "s", "wall-clock time of the iteration's run")):
-        ds[f"coupling_{key}"] = (("coupling_iteration",), np.array([row[key] for row in history], dtype=float),
+        name = "coupling_iteration_wall_time" if key == "wall_time" else f"coupling_{key}"
+        ds[name] = (("coupling_iteration",), np.array([row[key] for row in history], dtype=float),
                                  {"units": units, "long_name": long_name})
     ds = ds.assign_coords(coupling_iteration=("coupling_iteration", np.array([row["iteration"] for row in history]),
                                               {"long_name": "coupling iteration"}))
     ds.attrs["title"] = ds.attrs["title"] + " (mixed flow, two-way coupled)"
+    ds.attrs["coupling_note"] = ("coupling_iteration 1 runs in the clear-water flow with the same seed and numerics: "
+                                 "its statistics are this run's clear-water reference for the correction ratios")
     ds.attrs["coupling"] = ("PSI-cell mixed flow (MODEL.md §8): mixing length kappa (y - y_r) sqrt(1 - y/h), grain count "
                             "fixed by the clear-water Meyer-Peter & Mueller estimate, same seed in every iteration")
     return ds

@@ -1,0 +1,77 @@
+# MODEL.md §8: the two-way coupled (mixed-flow) runs, the correction ratios of Fig. 12 and the
+# corrected Figs. 10-11. The coupled runs themselves are `simulate` jobs of the case "mixed".
+
+
+rule mixed_flow_correction:
+    """Fig. 12 dataset: mixed-flow / clear-water ratios per (bed model, Shields number), each paired
+    within one coupled run (its first iteration runs in clear water with the same seed), and the
+    clear-water means of the sweep multiplied by them (the corrected Figs. 10-11)."""
+    input:
+        runs=mixed_runs(),
+        clear_water=DATASETS["saltation_statistics"],
+    output:
+        DATASETS["mixed_flow_correction"],
+    params:
+        layout=mixed_layout(),
+    log:
+        "results/logs/datasets/mixed_flow_correction.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/aggregate_mixed_flow_correction.py"
+
+
+rule fig12_correction_ratio:
+    input:
+        DATASETS["mixed_flow_correction"],
+    output:
+        png=report("results/figures/fig12_correction_ratio.png", caption="../report/fig12_correction_ratio.rst", category="Figures"),
+        pdf="results/figures/fig12_correction_ratio.pdf",
+    params:
+        figure=figure_params(),
+    log:
+        "results/logs/figures/fig12_correction_ratio.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig12_correction_ratio.py"
+
+
+rule fig10_saltation_length_corrected:
+    input:
+        DATASETS["mixed_flow_correction"],
+    output:
+        png=report("results/figures/fig10_saltation_length_corrected.png", caption="../report/fig10_saltation_length_corrected.rst", category="Figures"),
+        pdf="results/figures/fig10_saltation_length_corrected.pdf",
+    params:
+        figure=figure_params(quantity="saltation_length"),
+    log:
+        "results/logs/figures/fig10_saltation_length_corrected.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig10_11_corrected.py"
+
+
+rule fig11_saltation_height_corrected:
+    input:
+        DATASETS["mixed_flow_correction"],
+    output:
+        png=report("results/figures/fig11_saltation_height_corrected.png", caption="../report/fig11_saltation_height_corrected.rst", category="Figures"),
+        pdf="results/figures/fig11_saltation_height_corrected.pdf",
+    params:
+        figure=figure_params(quantity="saltation_height"),
+    log:
+        "results/logs/figures/fig11_saltation_height_corrected.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig10_11_corrected.py"
