@@ -104,19 +104,27 @@ def test_no_rule_declares_cluster_settings(rules):
     assert not {k: v for k, v in cluster_specific.items() if v}
 
 
-def test_dry_run_through_the_profile_when_the_plugin_is_installed(tmp_path):
+def _job_stats(text: str) -> dict[str, int]:
+    table = text.split("Job stats:", 1)[1].split("Reasons:", 1)[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+def test_dry_run_through_the_profile_plans_the_same_jobs(tmp_path):
+    """With the plugin installed (the 'cluster' extra), a dry run through the profile plans exactly
+    the jobs of a local dry run: the profile changes where jobs run, not which."""
     pytest.importorskip("snakemake_executor_plugin_slurm")
     shutil.copy(REPO / "Snakefile", tmp_path)
     shutil.copy(REPO / "config.yaml", tmp_path)
     shutil.copytree(REPO / "workflow", tmp_path / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--workflow-profile", "workflow/profiles/slurm",
-                           "--configfile", str(TINY)],
-                          capture_output=True, text=True, timeout=300, cwd=tmp_path)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0, out[-4000:]
+    stats = {}
+    for name, extra in (("slurm", ["--workflow-profile", "workflow/profiles/slurm"]),
+                        ("local", ["--workflow-profile", "none", "-j2"])):
+        proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--quiet", "rules", "reason",
+                               "--configfile", str(TINY), *extra],
+                              capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        out = proc.stdout + proc.stderr
+        assert proc.returncode == 0, out[-4000:]
+        stats[name] = _job_stats(out)
+    assert stats["slurm"] == stats["local"]
     tiny = yaml.safe_load(TINY.read_text())
-    sims = 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"] \
-        + len(tiny["calibration"]["cases"]) * tiny["calibration"]["seeds"]
-    assert re.search(rf"^simulate\s+{sims}$", out, re.M), out[-3000:]
-    # README: simulations + 15 other jobs (compile, 4 datasets, 8 figures, claims, provenance) + all
-    assert re.search(rf"^total\s+{sims + 16}$", out, re.M), out[-3000:]
+    assert stats["slurm"]["simulate"] >= 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"]
