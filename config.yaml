@@ -71,9 +71,9 @@ mixed_flow:                        # MODEL.md §8: the two-way coupled runs behi
   coupling_tolerance: 0.02         # in u*: largest |U_run - U_implied| at which the coupling has converged
   coupling_max_iterations: 12
   seeds: 2                         # each coupled run is 4-12 whole runs; the ratio is paired within a run
-  numerics:                        # overrides of `numerics` for every coupling iteration
-    group_target_saltations: 10000
-    group_max_time: 60.0
+  numerics:                        # overrides of `numerics` for every coupling iteration (keeps the
+    group_target_saltations: 6000  # whole study with coupling within 15 min on 2 cores)
+    group_max_time: 30.0
 
 sweep:                             # Figs. 9-13, Table-2 coefficients
   shields: [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]
