@@ -1,9 +1,9 @@
 """Fig. 12: mixed-flow / clear-water correction ratios of the mean saltation length and height
 against the Shields number, one series per bed model."""
-import numpy as np
 import xarray as xr
 
 import studylib
+from sweep_plot import errorbar_series
 
 studylib.redirect_log(snakemake)
 plt = studylib.setup_matplotlib()
@@ -15,12 +15,7 @@ with xr.open_dataset(snakemake.input[0]) as ds:
               ("fluid_bed_shear_fraction", r"fluid bed shear $\tau_{f,b} / \rho u_*^2$"))
     for ax, (name, label) in zip(axes, panels):
         for k, bed in enumerate(ds["bed_model"].values):
-            style = studylib.BED_STYLE[bed]
-            x = ds["shields"].values * (1 + 0.01 * (k - 1))
-            y = ds[name].sel(bed_model=bed).values
-            e = ds[name + "_se"].sel(bed_model=bed).values
-            ax.errorbar(x, y, yerr=np.nan_to_num(e), marker=style["marker"], color=style["color"], ms=4.5, lw=1,
-                        capsize=2, label=studylib.BED_LABELS[bed])
+            errorbar_series(ax, ds, name, 1.0, bed, label=studylib.BED_LABELS[bed], offset=0.01 * (k - 1), flow=None)
         ax.axhline(1.0, color="0.6", lw=0.8, ls=":")
         ax.set_xlabel(r"Shields number $\tau_*$")
         ax.set_ylabel(label)
