@@ -18,7 +18,6 @@ lay = snakemake.params.layout
 beds, shields, seeds = lay["bed_models"], lay["shields"], lay["seeds"]
 files = list(snakemake.input.runs)
 shape = (len(beds), len(shields), len(seeds))
-assert len(files) == int(np.prod(shape)), "inputs must be ordered bed x shields x seed"
 
 RATIOS = {  # ratio name: (coupling history variable, long name)
     "saltation_length": ("coupling_mean_length", "mean saltation length"),
@@ -42,25 +41,22 @@ final_change = np.full(shape, np.nan)
 u_mixed = np.full(shape + (HEIGHTS_OVER_D.size,), np.nan)
 u_clear = np.full(shape + (HEIGHTS_OVER_D.size,), np.nan)
 hashes, d = [], None
-for ib, bed in enumerate(beds):
-    for it, tau in enumerate(shields):
-        for js, seed in enumerate(seeds):
-            path = files[(ib * len(shields) + it) * len(seeds) + js]
-            with xr.open_dataset(path) as run:
-                assert (str(run.bed_model.values), int(run.seed)) == (bed, seed) and abs(float(run.shields) - tau) < 1e-12, path
-                d = float(run.attrs["param_grain_diameter"])
-                hashes.append(run.attrs["engine_source_hash"])
-                for name, (var, _) in RATIOS.items():
-                    history = run[var].values
-                    with np.errstate(invalid="ignore", divide="ignore"):
-                        per_seed[name][ib, it, js] = history[-1] / history[0]
-                for name in SCALARS:
-                    scalars[name][ib, it, js] = float(run[name])
-                iterations[ib, it, js] = run.sizes["coupling_iteration"]
-                final_change[ib, it, js] = float(run["coupling_change"].values[-1])
-                y = HEIGHTS_OVER_D * d
-                u_mixed[ib, it, js] = np.interp(y, run["flow_height"].values, run["flow_velocity"].values)
-                u_clear[ib, it, js] = np.interp(y, run["flow_height"].values, run["clear_water_flow_velocity"].values)
+for ib, it, js, bed, tau, seed, path in studylib.sweep_inputs(files, beds, shields, seeds):
+    with xr.open_dataset(path) as run:
+        assert (str(run.bed_model.values), int(run.seed)) == (bed, seed) and abs(float(run.shields) - tau) < 1e-12, path
+        d = float(run.attrs["param_grain_diameter"])
+        hashes.append(run.attrs["engine_source_hash"])
+        for name, (var, _) in RATIOS.items():
+            history = run[var].values
+            with np.errstate(invalid="ignore", divide="ignore"):
+                per_seed[name][ib, it, js] = history[-1] / history[0]
+        for name in SCALARS:
+            scalars[name][ib, it, js] = float(run[name])
+        iterations[ib, it, js] = run.sizes["coupling_iteration"]
+        final_change[ib, it, js] = float(run["coupling_change"].values[-1])
+        y = HEIGHTS_OVER_D * d
+        u_mixed[ib, it, js] = np.interp(y, run["flow_height"].values, run["flow_velocity"].values)
+        u_clear[ib, it, js] = np.interp(y, run["flow_height"].values, run["clear_water_flow_velocity"].values)
 
 ds = xr.Dataset(coords=dict(
     bed_model=("bed_model", np.array(beds, dtype=object), {"long_name": "bed model"}),

@@ -17,7 +17,6 @@ lay = snakemake.params.layout
 beds, shields, seeds = lay["bed_models"], lay["shields"], lay["seeds"]
 files = list(snakemake.input)
 shape = (len(beds), len(shields), len(seeds))
-assert len(files) == int(np.prod(shape)), "inputs must be ordered bed x shields x seed"
 
 MEANS = {  # variable: (hop field, transform, units, long name)
     "saltation_length": ("hop_length", None, "m", "mean saltation length"),
@@ -43,19 +42,16 @@ per_seed = {k: np.full(shape, np.nan) for k in MEANS}
 counts = {k: np.full(shape, np.nan) for k in COUNTS}
 ustar = np.full(len(shields), np.nan)
 hashes, d = [], None
-for ib, bed in enumerate(beds):
-    for it, tau in enumerate(shields):
-        for js, seed in enumerate(seeds):
-            path = files[(ib * len(shields) + it) * len(seeds) + js]
-            r = read_run(path)
-            assert (r["bed_model"], r["seed"]) == (bed, seed) and abs(r["shields"] - tau) < 1e-12, path
-            d, ustar[it] = r["grain_diameter"], r["friction_velocity"]
-            hashes.append(r["engine_source_hash"])
-            for name, (field, _, _, _) in MEANS.items():
-                sample = r[field]
-                per_seed[name][ib, it, js] = sample.mean() if sample.size else np.nan
-            for name in COUNTS:
-                counts[name][ib, it, js] = r[name]
+for ib, it, js, bed, tau, seed, path in studylib.sweep_inputs(files, beds, shields, seeds):
+    r = read_run(path)
+    assert (r["bed_model"], r["seed"]) == (bed, seed) and abs(r["shields"] - tau) < 1e-12, path
+    d, ustar[it] = r["grain_diameter"], r["friction_velocity"]
+    hashes.append(r["engine_source_hash"])
+    for name, (field, _, _, _) in MEANS.items():
+        sample = r[field]
+        per_seed[name][ib, it, js] = sample.mean() if sample.size else np.nan
+    for name in COUNTS:
+        counts[name][ib, it, js] = r[name]
 
 ds = xr.Dataset(coords=dict(
     flow=("flow", np.array(["clear_water"], dtype=object), {"long_name": "flow model (clear water; mixed flow with the Fig. 12 issue)"}),

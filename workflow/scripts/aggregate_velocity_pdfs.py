@@ -14,7 +14,6 @@ lay = snakemake.params.layout
 opts = dict(snakemake.params.analysis)
 beds, shields, seeds = lay["bed_models"], lay["shields"], lay["seeds"]
 files = list(snakemake.input)
-assert len(files) == len(beds) * len(shields) * len(seeds), "inputs must be ordered bed x shields x seed"
 width = float(opts["bin_width"])
 edges = np.arange(float(opts["min"]), float(opts["max"]) + 0.5 * width, width)
 centres = 0.5 * (edges[:-1] + edges[1:])
@@ -28,21 +27,18 @@ contacts = np.zeros(shape, dtype=np.int64)
 outside = np.full(shape, np.nan)
 mean_speed = np.full(shape, np.nan)
 hashes, d = [], None
-for ib, bed in enumerate(beds):
-    for it, tau in enumerate(shields):
-        for js, seed in enumerate(seeds):
-            path = files[(ib * len(shields) + it) * len(seeds) + js]
-            r = read_run(path)
-            assert (r["bed_model"], r["seed"]) == (bed, seed) and abs(r["shields"] - tau) < 1e-12, path
-            hashes.append(r["engine_source_hash"])
-            d = r["grain_diameter"]
-            for k, sample in enumerate((-r["v_in"], r["v_out"])):
-                contacts[ib, it, k, js] = sample.size
-                if sample.size:
-                    hist, _ = np.histogram(sample, bins=edges)
-                    dens[ib, it, k, js] = hist / (sample.size * width)
-                    outside[ib, it, k, js] = np.mean((sample < edges[0]) | (sample >= edges[-1]))
-                    mean_speed[ib, it, k, js] = sample.mean()
+for ib, it, js, bed, tau, seed, path in studylib.sweep_inputs(files, beds, shields, seeds):
+    r = read_run(path)
+    assert (r["bed_model"], r["seed"]) == (bed, seed) and abs(r["shields"] - tau) < 1e-12, path
+    hashes.append(r["engine_source_hash"])
+    d = r["grain_diameter"]
+    for k, sample in enumerate((-r["v_in"], r["v_out"])):
+        contacts[ib, it, k, js] = sample.size
+        if sample.size:
+            hist, _ = np.histogram(sample, bins=edges)
+            dens[ib, it, k, js] = hist / (sample.size * width)
+            outside[ib, it, k, js] = np.mean((sample < edges[0]) | (sample >= edges[-1]))
+            mean_speed[ib, it, k, js] = sample.mean()
 
 pdf, se, n = studylib.seed_mean_se(dens, axis=3)
 total = contacts.sum(axis=3)

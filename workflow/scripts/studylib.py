@@ -87,6 +87,17 @@ def seed_mean_se(values, axis=-1):
     return mean, se, n
 
 
+def sweep_inputs(files, beds, shields, seeds):
+    """(ib, it, js, bed, tau, seed, path) over inputs ordered bed x shields x seed, as the rules
+    list them."""
+    files = list(files)
+    assert len(files) == len(beds) * len(shields) * len(seeds), "inputs must be ordered bed x shields x seed"
+    for ib, bed in enumerate(beds):
+        for it, tau in enumerate(shields):
+            for js, seed in enumerate(seeds):
+                yield ib, it, js, bed, tau, seed, files[(ib * len(shields) + it) * len(seeds) + js]
+
+
 def group_saltation_mask(ds):
     """Hops of the group stage that are saltations (height >= h_min): the sample of the figures."""
     return (ds["hop_stage"].values == STAGE_GROUP) & (ds["is_saltation"].values == 1)

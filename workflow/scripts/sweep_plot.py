@@ -14,3 +14,21 @@ def errorbar_series(ax, ds, name, scale, bed, filled=True, label=None, offset=0.
     e = ds[name + "_se"].sel(**where).values * scale
     ax.errorbar(x, y, yerr=np.nan_to_num(e), marker=style["marker"], color=style["color"], ms=4.5, lw=1, capsize=2,
                 mfc=style["color"] if filled else "white", ls=ls, label=label)
+
+
+def mean_against_shields(snakemake, name, figure, symbol, word):
+    """Figs. 10 and 11: a clear-water mean saltation statistic per bed against the Shields number."""
+    import xarray as xr
+
+    plt = studylib.setup_matplotlib()
+    with xr.open_dataset(snakemake.input[0]) as ds:
+        d = float(ds.attrs["grain_diameter"])
+        fig, ax = plt.subplots(figsize=(4.6, 3.6))
+        for k, bed in enumerate(ds["bed_model"].values):
+            errorbar_series(ax, ds, name, 1 / d, bed, label=studylib.BED_LABELS[bed], offset=0.01 * (k - 1))
+        ax.set_xlabel(r"Shields number $\tau_*$")
+        ax.set_ylabel(rf"mean saltation {word} ${symbol} / d$")
+        ax.set_title(f"Fig. {figure}  Mean saltation {word} (clear water)")
+        ax.legend(fontsize=7)
+        studylib.figure_note(fig, "error bars: seed-to-seed standard error; mixed-flow correction (Fig. 12) not applied")
+    studylib.save_figure(fig, snakemake.output.png, snakemake.output.pdf, snakemake.params.figure["dpi"])
