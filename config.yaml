@@ -116,16 +116,16 @@ numerics:                          # docs/model.md §5, §11; chosen for the 15-
 mixed_flow:                        # the two-way coupled runs behind Fig. 12 and the corrected Figs. 10-11, one
   fluid_density: 1000.0            # per (bed model, sweep Shields number, seed 1..seeds) (docs/mixed_flow.md).
   coupling_relaxation: 0.5         # Only those runs receive this section: changing it reruns nothing else.
-  coupling_tolerance: 0.1          # in u*: largest |U_run - U_implied| at which the coupling has converged (the
-                                   # engine default 0.05 costs 13 % more iterations; 1-3 % of U near the bed)
-  coupling_max_iterations: 12
+  coupling_tolerance: 0.05         # in u*: largest |U_run - U_implied| at which the coupling has converged
+  coupling_stopping_rule: noise_aware  # also converged when the mean residual of the last 3-5 full-length
+                                   # iterations is below the tolerance (last_change: one iteration's, as before)
+  coupling_max_iterations: 20      # short iterations are cheap; the count may move twice before the flow settles
   coupling_short_fraction: 0.3     # iterations before the flow settles at this fraction of the length
   coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition
   coupling_balance_tolerance: 0.1  # the closure's balance met to 10 %
   pickup_coefficient: 0.03         # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7     # k, Nakagawa & Tsujimoto (1980)
-  seeds: 5                         # each coupled run is 4-12 whole runs; the ratio is paired within a run (7 seeds
-                                   # with tolerance 0.05 took the study to 18.0 min: docs/study.md)
+  seeds: 7                         # each coupled run is 4-20 whole runs; the ratio is paired within a run
   numerics:                        # overrides of `numerics` for every coupling iteration (keeps the
     group_target_saltations: 2000  # whole study with coupling within 15 min on 2 cores)
     group_max_time: 5.0

@@ -19,6 +19,7 @@ import math
 from .physics.pickup_rate import pickups_per_area_and_time, threshold_shear_stress
 
 LARGEST_STEP = 2.0  # the count changes by at most this factor per iteration (before the damping)
+MIN_STEP = 0.25  # the damped step of the count stays at least this (a count that can still move)
 
 
 def fluid_bed_shields(params, solution) -> float:
@@ -89,6 +90,11 @@ class CountSearch:
         self.largest = int(largest)
         self.low = None  # largest count seen with too few grains (wanted / found > 1)
         self.high = None  # smallest count seen with too many
+        # halve the step whenever the balance changes side between two updates, settled or not
+        # (coupling_stopping_rule noise_aware): a count and a flow that overshoot each other in turn
+        # otherwise take turns for the whole iteration limit
+        self.damp_overshoots = False
+        self.last_too_few = None
 
     def update(self, ratio: float, settled: bool = True) -> int:
         """The next count after a balance ``ratio`` at the current one. Only a balance measured in a
@@ -97,6 +103,9 @@ class CountSearch:
         if ratio == 1.0:
             return self.n
         too_few = ratio > 1.0
+        if self.damp_overshoots and self.last_too_few is not None and too_few != self.last_too_few:
+            self.step = max(MIN_STEP, 0.5 * self.step)
+        self.last_too_few = too_few
         if settled and too_few:
             self.low = self.n if self.low is None else max(self.low, self.n)
         elif settled:

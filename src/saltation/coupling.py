@@ -52,6 +52,7 @@ class CoupledResult:
     wall_time: float
     mpm_grains: int  # the clear-water Meyer-Peter & Mueller count of the first iteration
     same_count_reference: dict | None = None  # means of a clear-water stage with the final count
+    stop_reason: str = ""  # why the iteration stopped (converged on what, or the limit and how far)
 
 
 def drag_of(result: SimulationResult):
@@ -126,6 +127,53 @@ STALL = 1.0
 MIN_RELAXATION = 0.2
 # Short iterations until the change is below SETTLED times the tolerance; then full-length ones.
 SETTLED = 3.0
+# noise_aware: the mean residual over at least AVERAGED_MIN and at most AVERAGED_MAX full-length
+# iterations at one grain count (the noise of the mean falls as 1/sqrt of their number).
+AVERAGED_MIN = 3
+AVERAGED_MAX = 5
+# noise_aware: short iterations also end once the change has stopped falling (above SETTLE_STALL of
+# the last one) within SETTLE_NEAR u* of the fixed point
+SETTLE_STALL = 0.7
+SETTLE_NEAR = 0.5
+
+
+class ResidualWindow:
+    """The residuals r_j(y) = U_solved − U_ran [u*] and log(wanted / found) of the closure of the last
+    full-length iterations at one grain count (``coupling_stopping_rule: noise_aware``).
+
+    Why: once the flow has settled, one iteration's change is the noise of its run's drag (0.05-0.1 u*
+    with the study's 2000 saltations), not how far the flow is from its fixed point. Over iterations of
+    a fixed point x = S(x) + noise, relaxed, the residuals of a flow still moving share their sign at
+    each height and their mean stays large; those of a flow at its fixed point scatter around zero and
+    their mean falls as the noise over sqrt(n). So the mean is the test of convergence, and the spread
+    of the residuals the noise it is measured against."""
+
+    def __init__(self):
+        self.n_grains = None
+        self.residuals = []
+        self.log_ratios = []
+
+    def add(self, n_grains: int, residual: np.ndarray, ratio: float) -> None:
+        if n_grains != self.n_grains:  # a new count is a new fixed point
+            self.n_grains, self.residuals, self.log_ratios = n_grains, [], []
+        self.residuals = (self.residuals + [residual])[-AVERAGED_MAX:]
+        log_ratio = math.log(ratio) if math.isfinite(ratio) and ratio > 0 else math.inf
+        self.log_ratios = (self.log_ratios + [log_ratio])[-AVERAGED_MAX:]
+
+    def __len__(self):
+        return len(self.residuals)
+
+    def mean_change(self) -> float:
+        """Largest |mean residual| over the heights [u*]."""
+        return float(np.max(np.abs(np.mean(self.residuals, axis=0)))) if self.residuals else math.inf
+
+    def noise(self) -> float:
+        """Largest standard deviation of one iteration's residual over the heights [u*]."""
+        return float(np.max(np.std(self.residuals, axis=0, ddof=1))) if len(self) > 1 else math.nan
+
+    def mean_imbalance(self) -> float:
+        """|mean log(wanted / found)| of the closure: its imbalance on average."""
+        return abs(float(np.mean(self.log_ratios))) if self.log_ratios else math.inf
 
 
 def run_coupled(params, progress=None) -> CoupledResult:
@@ -140,6 +188,10 @@ def run_coupled(params, progress=None) -> CoupledResult:
     relaxation = params.coupling_relaxation
     short = shortened(params)
     settled = short is params  # short iterations until the flow has nearly settled, then full-length ones
+    noise_aware = params.coupling_stopping_rule == "noise_aware"
+    search.damp_overshoots = noise_aware
+    window = ResidualWindow()
+    stop_reason = ""
     for iteration in range(1, params.coupling_max_iterations + 1):
         if iteration > 1:
             result = simulate(params if settled else short, flow, progress, n_grains=search.n)
@@ -149,14 +201,46 @@ def run_coupled(params, progress=None) -> CoupledResult:
         record["count_bracketed"] = int(search.bracketed)
         record["relaxation"] = relaxation
         record["full_length"] = int(iteration == 1 or settled)
+        if noise_aware and iteration > 1 and settled:
+            ustar = params.friction_velocity
+            window.add(result.n_grains, (solution.profile.velocity - flow.velocity) / ustar, balance["ratio"])
+        record["averaged_iterations"] = len(window)
+        record["mean_residual"] = window.mean_change() if len(window) > 1 else math.nan
+        record["residual_noise"] = window.noise()
         history.append(record)
         # converged when the flow the grains ran in solves the momentum balance of their own drag and
         # the closure balances (or, where its balance jumps with the count, is bracketed to a grain)
         balanced = imbalance(balance["ratio"]) < params.coupling_balance_tolerance or search.bracketed
+        if noise_aware and len(window) > 1:
+            # a count whose balance holds on average is kept: one iteration's noise does not move it
+            balanced = balanced or window.mean_imbalance() < params.coupling_balance_tolerance
         if iteration > 1 and settled and record["change"] < params.coupling_tolerance and balanced:
             converged = True
+            stop_reason = f"converged: change {record['change']:.3f} u* below {params.coupling_tolerance:g} u*"
             break
-        if iteration > 1 and not settled and record["change"] < SETTLED * params.coupling_tolerance and balanced:
+        if (
+            noise_aware
+            and len(window) >= AVERAGED_MIN
+            and window.mean_change() < params.coupling_tolerance
+            and balanced
+        ):
+            converged = True
+            stop_reason = (
+                f"converged on average: mean residual of the last {len(window)} iterations "
+                f"{window.mean_change():.3f} u* below {params.coupling_tolerance:g} u* "
+                f"(one iteration's noise {window.noise():.3f} u*)"
+            )
+            break
+        nearly = record["change"] < SETTLED * params.coupling_tolerance
+        if noise_aware and not nearly:
+            # a short iteration's noise can exceed SETTLED times a small tolerance: full length once
+            # its change has stopped falling, near the fixed point
+            nearly = (
+                len(history) > 2
+                and record["change"] < SETTLE_NEAR
+                and record["change"] > SETTLE_STALL * history[-2]["change"]
+            )
+        if iteration > 1 and not settled and nearly and balanced:
             settled = True  # the rest at full length: the statistics of the last iteration are the result's
         if len(history) > 2 and record["change"] > STALL * history[-2]["change"]:
             relaxation = max(MIN_RELAXATION, 0.5 * relaxation)  # no progress: the grains' response overshoots
@@ -164,12 +248,25 @@ def run_coupled(params, progress=None) -> CoupledResult:
         if params.coupling_closure != "fixed_mpm" and not balanced:
             # a count that balances within the tolerance is kept, so that the flow can settle on it (the
             # grains' drag saturates as they crowd: a flat balance would otherwise let the count drift)
-            search.update(
-                balance["ratio"], settled=iteration > 1 and record["change"] < SETTLED * params.coupling_tolerance
-            )
+            search.update(balance["ratio"], settled=iteration > 1 and nearly)
+    if not converged:
+        stop_reason = (
+            f"not converged in {len(history)} iterations: last change {history[-1]['change']:.3f} u*"
+            + (f", mean residual {window.mean_change():.3f} u* of {len(window)}" if len(window) > 1 else "")
+            + f", closure balance {history[-1]['balance_ratio']:.3f}"
+            + ("" if settled else ", the flow never settled to full-length iterations")
+        )
     reference = None
     if result.n_grains != mpm_grains:
         reference = window_means(simulate(params, clear, progress, n_grains=result.n_grains))
     return CoupledResult(
-        result, solution, flow, history, converged, wallclock.perf_counter() - started, mpm_grains, reference
+        result,
+        solution,
+        flow,
+        history,
+        converged,
+        wallclock.perf_counter() - started,
+        mpm_grains,
+        reference,
+        stop_reason,
     )

@@ -27,6 +27,9 @@ from . import resources
 BED_MODELS = ("temporarily_set", "regular", "irregular")
 # How the coupled (mixed-flow) runs set the number of moving grains (coupling/closures.py).
 GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition")
+# When the coupling iteration stops (coupling.py): on one iteration's change (the rule of the first
+# studies) or on the mean residual of the last full-length iterations, which knows their noise.
+COUPLING_STOPPING_RULES = ("last_change", "noise_aware")
 # The readings of the irregular bed's garbled eqs. (1)-(3) (beds/irregular.py, docs/model.md §7, §17).
 IRREGULAR_BED_READINGS = (
     "absolute_redrawn",
@@ -771,6 +774,16 @@ class RunParameters:
         exclusive_minimum=0.0,
         maximum=1.0,
         reason="a fraction of the full iteration",
+    )
+    coupling_stopping_rule: str = param(
+        "last_change",
+        "",
+        "when the coupling stops: last_change (one iteration's largest change of U below the tolerance, the "
+        "rule of the first studies) or noise_aware (also when the mean residual of the last full-length "
+        "iterations at one grain count is below it, the count kept while its balance holds on average, "
+        "and the count's step halved at each overshoot)",
+        "mixed_flow",
+        choices=COUPLING_STOPPING_RULES,
     )
     coupling_max_iterations: int = param(
         12,

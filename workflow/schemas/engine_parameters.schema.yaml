@@ -392,6 +392,14 @@ $defs:
       description: 'fraction of the group stage''s target saltations and time limit that the coupled iterations use until
         the flow has nearly settled (then full length; 1: every iteration full length) [1]; range (0, 1]: a fraction of the
         full iteration'
+    coupling_stopping_rule:
+      type: string
+      enum:
+      - last_change
+      - noise_aware
+      description: 'when the coupling stops: last_change (one iteration''s largest change of U below the tolerance, the rule
+        of the first studies) or noise_aware (also when the mean residual of the last full-length iterations at one grain
+        count is below it, the count kept while its balance holds on average, and the count''s step halved at each overshoot)'
     coupling_max_iterations:
       type: integer
       minimum: 1
@@ -674,6 +682,8 @@ $defs:
         $ref: '#/$defs/parameters/pickup_threshold_factor'
       coupling_short_fraction:
         $ref: '#/$defs/parameters/coupling_short_fraction'
+      coupling_stopping_rule:
+        $ref: '#/$defs/parameters/coupling_stopping_rule'
       coupling_max_iterations:
         $ref: '#/$defs/parameters/coupling_max_iterations'
     required:
@@ -685,4 +695,5 @@ $defs:
     - pickup_coefficient
     - pickup_threshold_factor
     - coupling_short_fraction
+    - coupling_stopping_rule
     - coupling_max_iterations

@@ -612,6 +612,21 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
         ("mean_v_out", "m s-1", "mean bed-normal rebound velocity of the iteration's saltations"),
         ("grains_per_area", "m-2", "grains per area Meyer-Peter & Mueller gives with the iteration's own pilot"),
         ("wall_time", "s", "wall-clock time of the iteration's run"),
+        (
+            "averaged_iterations",
+            "1",
+            "full-length iterations at the iteration's grain count whose residuals the noise-aware rule averages",
+        ),
+        (
+            "mean_residual",
+            "1",
+            "largest |mean of U_solved - U_ran| over those iterations, relative to u* (noise_aware rule)",
+        ),
+        (
+            "residual_noise",
+            "1",
+            "largest standard deviation of one iteration's U_solved - U_ran over those iterations, relative to u*",
+        ),
     ):
         name = "coupling_iteration_wall_time" if key == "wall_time" else f"coupling_{key}"
         ds[name] = (
@@ -637,4 +652,5 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
         "with the same seed"
     )
     ds.attrs["coupling_closure"] = params.coupling_closure
+    ds.attrs["coupling_stop_reason"] = coupled.stop_reason
     return metadata.apply_variable_metadata(ds)
