@@ -102,8 +102,9 @@ def adaptive_table(args) -> list[str]:
     lines = [
         "| bed | options | τ* | dt [s] | saltations (adaptive, dt/4) | Δ length | Δ height | Δ u_in | Δ v_in "
         "| L1 Δ density | the fixed dt against dt/4: Δ length, Δ height, L1 Δ density | CPU s (adaptive, dt, dt/4) "
-        "| meets the criterion |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| meets the criterion |"
+        + (" L1 noise floor (dt/4, seed + 1 against seed) | density within the floor |" if args.noise_floor else ""),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|---|" if args.noise_floor else ""),
     ]
     for bed in args.bed:
         for options in args.options:
@@ -143,6 +144,13 @@ def adaptive_table(args) -> list[str]:
                     f"{adaptive['cpu']:.1f}, {fixed['cpu']:.1f}, {reference['cpu']:.1f} | "
                     f"{'yes' if c['ok'] else 'no'} |"
                 )
+                if args.noise_floor:
+                    # a chaotic path: two seeds of the reference differ by the density's sampling noise,
+                    # the smallest L1 difference any integrator could show with this many saltations
+                    other = group_statistics(base.replace(dt=dt / 4, seed=args.seed + 1))
+                    floor = compare(other, reference, ADAPTIVE_KEYS, min_saltations=0)["density_l1"]
+                    within = c["density_l1"] < max(0.01, floor)
+                    lines[-1] += f" {floor:.4f} | {'yes' if within else 'no'} |"
                 print(lines[-1], flush=True)
     return lines
 
@@ -165,6 +173,11 @@ def main():
         "--adaptive", action="store_true", help="the adaptive integrator against the fixed step at dt/4 instead"
     )
     parser.add_argument("--ladder", type=float, nargs="+", default=list(LADDER), help="dt, each against dt/2")
+    parser.add_argument(
+        "--noise-floor",
+        action="store_true",
+        help="with --adaptive: also run the reference with the next seed (the L1 noise floor of the density)",
+    )
     parser.add_argument("--markdown", help="write the table to this file too")
     args = parser.parse_args()
     if args.adaptive:
