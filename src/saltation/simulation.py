@@ -150,15 +150,27 @@ def run_pilot(params, bed: Bed, flow: FlowProfile, rng, progress=None) -> StageR
     tracker.reset_statistics()
     spinup_end = tracker.time
     stop_reason = "time limit"
+    # Only the hops recorded since the last checkpoint are judged (a hop's record never changes), so
+    # a checkpoint costs what its own hops cost, not all of them again (the pilot has hundreds).
+    seen = 0
+    u_out, v_out = [], []
+    n_salt = 0
     while tracker.steps < max_steps:
         tracker.run(min(chunk, max_steps - tracker.steps), layout.STAGE_PILOT)
         hops = tracker.hop_records()
-        pilot_hops = hops[(hops[:, layout.H_STAGE] == layout.STAGE_PILOT) & (hop_takeoff_times(hops) >= spinup_end)]
-        salt = pilot_hops[saltation_mask(pilot_hops, params)]
-        tracker.set_launch_sample(salt[:, layout.H_U_OUT], salt[:, layout.H_V_OUT])
+        new = hops[seen:]
+        seen = len(hops)
+        new = new[(new[:, layout.H_STAGE] == layout.STAGE_PILOT) & (hop_takeoff_times(new) >= spinup_end)]
+        new = new[saltation_mask(new, params)]
+        if len(new):
+            u_out.append(new[:, layout.H_U_OUT])
+            v_out.append(new[:, layout.H_V_OUT])
+            n_salt += len(new)
+            u_out, v_out = [np.concatenate(u_out)], [np.concatenate(v_out)]
+            tracker.set_launch_sample(u_out[0], v_out[0])
         if progress:
-            progress("pilot", tracker.time, params.pilot_max_time, len(salt), params.pilot_saltations)
-        if len(salt) >= params.pilot_saltations:
+            progress("pilot", tracker.time, params.pilot_max_time, n_salt, params.pilot_saltations)
+        if n_salt >= params.pilot_saltations:
             stop_reason = "target saltations reached"
             break
     # The single grain's statistics: everything after the spin-up (its one hop in flight at the stop
