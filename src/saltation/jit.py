@@ -68,3 +68,12 @@ discard_stale_kernel_cache()
 def kernel(function):
     """Decorator: compile ``function`` with the project's flags."""
     return numba.njit(**JIT_FLAGS)(function)
+
+
+EXACT_JIT_FLAGS = dict(JIT_FLAGS, fastmath=False)
+
+
+def kernel_exact(function):
+    """Decorator: the project's flags without fastmath, for a kernel that must give the same bits as
+    the numpy expression it replaces (the same IEEE operations in the same order, none fused)."""
+    return numba.njit(**EXACT_JIT_FLAGS)(function)

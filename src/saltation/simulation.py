@@ -18,6 +18,7 @@ from .analysis.windows import burn_in_end, in_window, takeoff_times
 from .beds import Bed, build_bed
 from .flow.profile import FlowProfile, clear_water_profile
 from .impl import layout
+from .impl.placement import clear_of_placed
 from .impl.time_loop import seed_engine
 from .parameters import ParameterError, RunParameters
 from .physics.transport_rate import number_of_moving_grains
@@ -202,15 +203,14 @@ def initial_group_state(params, bed: Bed, pilot: TimeWeighted, n_grains: int, rn
     density = pilot.existence_density() * np.diff(edges)
     mean_u = np.nan_to_num(pilot.mean_velocity_by_height(), nan=0.0)
     placed = np.zeros((n_grains, 4))
+    placed_x, placed_y = placed[:, 0], placed[:, 1]  # views: the kernel sees each grain once placed
     L = params.domain_length
 
     def clear(k, x, y):
         """Which candidates (x, y) clear the bed and the first k placed grains."""
         ok = y >= bed.surface_height(x) + 1e-3 * d
         if k:
-            dx = placed[:k, 0][None, :] - x[:, None]
-            dx -= L * np.floor(dx / L + 0.5)
-            ok &= ~np.any(dx * dx + (placed[:k, 1][None, :] - y[:, None]) ** 2 < d * d, axis=1)
+            clear_of_placed(ok, x, y, placed_x, placed_y, k, L, d)
         return ok
 
     total = density.sum()

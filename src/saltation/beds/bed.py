@@ -7,6 +7,7 @@ particle can touch costs O(1) (docs/model.md §13).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -92,7 +93,17 @@ class Bed:
         x = np.mod(np.asarray(x, dtype=float), self.period)
         if not self.is_stored:
             return np.full_like(x, self.collision_level)
-        dx = x[..., None] - self.lookup_x
+        # only the grains within one diameter of x can touch it: the sorted grains from the first at or
+        # beyond x - d, as many as ever lie within 2 d (the grain placement calls this thousands of times
+        # per run, and against every grain of the bed it was a third of a coupled run's time)
+        first = np.searchsorted(self.lookup_x, x - self.diameter, side="left")
+        near = np.minimum(first[..., None] + np.arange(self._most_grains_within_two_diameters), self.lookup_x.size - 1)
+        dx = x[..., None] - self.lookup_x[near]
         reach = np.abs(dx) < self.diameter
-        heights = np.where(reach, self.lookup_y + np.sqrt(np.clip(self.diameter**2 - dx**2, 0, None)), -np.inf)
+        heights = np.where(reach, self.lookup_y[near] + np.sqrt(np.clip(self.diameter**2 - dx**2, 0, None)), -np.inf)
         return heights.max(axis=-1)
+
+    @functools.cached_property
+    def _most_grains_within_two_diameters(self) -> int:
+        lx = self.lookup_x
+        return int(np.max(np.searchsorted(lx, lx + 2 * self.diameter, side="right") - np.arange(lx.size)))
