@@ -47,3 +47,31 @@ def test_a_file_without_kernels_does_not_enter_the_hash(tmp_path):
     (tmp_path / "cli.py").write_text("print('changed')\n")
 
     assert kernel_sources_hash(tmp_path) == before
+
+
+FRESH_OR_CACHED = """
+import hashlib
+from saltation import RunParameters
+from saltation.simulation import simulate
+p = RunParameters(bed_model="regular", shields=0.4, integrator="adaptive", group_target_saltations=300,
+                  group_max_time=1.0, pilot_saltations=300, domain_length_over_d=60)
+r = simulate(p)
+print(hashlib.sha256(r.pilot.tracker.hop_records().tobytes() + r.group.tracker.hop_records().tobytes()).hexdigest())
+"""
+
+
+def test_a_freshly_compiled_engine_and_its_cached_code_give_the_same_hops(tmp_path):
+    # arrange: an empty numba cache, so that the first process compiles and the second loads the cache
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba-cache"))
+    # act
+    runs = [
+        subprocess.run([sys.executable, "-c", FRESH_OR_CACHED], env=env, capture_output=True, text=True, check=True)
+        for _ in range(2)
+    ]
+    # assert: the cache was written by the first and the same seed gave the same hops in both
+    assert list((tmp_path / "numba-cache").rglob("*.nbc"))
+    assert runs[0].stdout.strip() == runs[1].stdout.strip()

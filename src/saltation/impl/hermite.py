@@ -1,11 +1,17 @@
 """The cubic Hermite interpolant of a grain's path over one step, from its position and velocity at
 both ends: the adaptive step's curve between them (O(h^4) off the RK4 path, where the straight
 chord is O(h^2) off: about 1e-3 d at a 2.4 ms step, as large as 1 % of a micro-hop's height). It
-places bed contacts on the curve instead of the chord and finds the apex of a hop inside a step."""
+places bed contacts on the curve instead of the chord and finds the apex of a hop inside a step.
+
+Compiled without fastmath (``kernel_exact``): with it, the machine code numba builds when it compiles
+these kernels afresh and the code it loads from its cache round the polynomials differently, so the
+first run after a compilation and every later run of the same seed gave different hops (measured on
+the pilot of a regular-bed run at tau* 0.4; tests/unit/test_kernel_cache.py). Without it the two
+agree, at no measurable cost (benchmark.py's group stage within its noise)."""
 
 import math
 
-from ..jit import kernel
+from ..jit import kernel_exact as kernel
 
 NEWTON_ITERATIONS = 4
 
