@@ -120,10 +120,11 @@ mixed_flow:                        # the two-way coupled runs behind Fig. 12 and
                                    # engine default 0.05 costs 13 % more iterations; 1-3 % of U near the bed)
   coupling_max_iterations: 12
   coupling_short_fraction: 0.3     # iterations before the flow settles at this fraction of the length
-  coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition
+  coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition, pahtz_duran
   coupling_balance_tolerance: 0.1  # the closure's balance met to 10 %
   pickup_coefficient: 0.03         # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7     # k, Nakagawa & Tsujimoto (1980)
+  granular_friction_coefficient: 0.63  # mu_b of pahtz_duran, Pähtz & Durán (2018)
   seeds: 5                         # each coupled run is 4-12 whole runs; the ratio is paired within a run (7 seeds
                                    # with tolerance 0.05 took the study to 18.0 min: docs/study.md)
   numerics:                        # overrides of `numerics` for every coupling iteration (keeps the

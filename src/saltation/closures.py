@@ -10,13 +10,16 @@ count by that ratio (damped) until it is 1 within ``coupling_balance_tolerance``
 * ``pickup_deposition`` (Nakagawa & Tsujimoto 1980): bed grains are picked up at the rate their
   pick-up function gives for the fluid shear at the bed, and the moving grains deposit at the rate the
   model's trapping gives; the count is the one at which the two balance.
+* ``pahtz_duran`` (Pähtz & Durán 2018, "the granular-friction count"): the moving grains' submerged
+  weight per unit bed area is (rho u*^2 - tau_c) / mu_b, mu_b the granular friction at the base of the
+  transport layer. Needs nothing of the model's flow: the count follows from the total shear.
 """
 
 from __future__ import annotations
 
 import math
 
-from .physics.pickup_rate import pickups_per_area_and_time, threshold_shear_stress
+from .physics.pickup_rate import pickups_per_area_and_time, threshold_shear_stress, transport_load_pahtz_duran_2018
 
 LARGEST_STEP = 2.0  # the count changes by at most this factor per iteration (before the damping)
 
@@ -27,6 +30,20 @@ def fluid_bed_shields(params, solution) -> float:
     return solution.fluid_shear_at_bed / (
         rho * params.submerged_specific_gravity * params.gravity * params.grain_diameter
     )
+
+
+def granular_friction_count(params, total_shear: float, threshold: float) -> float:
+    """Moving grains in the domain whose submerged weight per unit bed area is Pähtz & Durán's
+    transport load (tau - tau_t) / mu_b (not rounded)."""
+    load = transport_load_pahtz_duran_2018(total_shear, threshold, params.granular_friction_coefficient)
+    submerged_weight = (
+        params.submerged_specific_gravity
+        * params.fluid_density
+        * params.gravity
+        * params.shape_factor_3d
+        * params.grain_diameter**3
+    )
+    return load * params.domain_length * params.slice_width / submerged_weight
 
 
 def closure_balance(params, stage, solution) -> dict:
@@ -62,6 +79,10 @@ def closure_balance(params, stage, solution) -> dict:
         # the grains should take all but tau_c of the shear at the bed
         wanted = solution.total_shear_at_bed - threshold
         out["ratio"] = wanted / solution.particle_shear_at_bed if solution.particle_shear_at_bed > 0 else math.inf
+    elif closure == "pahtz_duran":
+        wanted = granular_friction_count(params, solution.total_shear_at_bed, threshold)
+        found = stage.statistics.mean_grains()
+        out["ratio"] = wanted / found if found > 0 else math.inf
     elif closure == "pickup_deposition":
         out["ratio"] = pickups / depositions if depositions > 0 else math.inf
     else:

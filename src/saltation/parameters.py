@@ -26,7 +26,7 @@ from . import resources
 
 BED_MODELS = ("temporarily_set", "regular", "irregular")
 # How the coupled (mixed-flow) runs set the number of moving grains (coupling/closures.py).
-GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition")
+GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition", "pahtz_duran")
 # The readings of the irregular bed's garbled eqs. (1)-(3) (beds/irregular.py, docs/model.md §7, §17).
 IRREGULAR_BED_READINGS = (
     "absolute_redrawn",
@@ -730,8 +730,9 @@ class RunParameters:
         "owen_bagnold",
         "",
         "how the mixed flow sets the number of moving grains: fixed_mpm (the paper's reading: "
-        "the clear-water Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold) or "
-        "pickup_deposition (Nakagawa & Tsujimoto's pick-up rate from the fluid shear at the bed = the deposition rate)",
+        "the clear-water Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold), "
+        "pickup_deposition (Nakagawa & Tsujimoto's pick-up rate from the fluid shear at the bed = the deposition rate) "
+        "or pahtz_duran (the moving grains' submerged weight per area (rho u*^2 - tau_c) / mu_b)",
         "mixed_flow",
         choices=GRAIN_COUNT_CLOSURES,
     )
@@ -752,6 +753,16 @@ class RunParameters:
         exclusive_minimum=0.0,
         maximum=1.0,
         reason="their flume data give 0.02-0.04",
+    )
+    granular_friction_coefficient: float = param(
+        0.63,
+        "1",
+        "mu_b of the pahtz_duran closure: granular shear stress over normal-bed pressure at the base of the "
+        "transport layer (Pahtz & Duran 2018, Phys. Rev. Fluids 3, 104302)",
+        "mixed_flow",
+        exclusive_minimum=0.0,
+        maximum=2.0,
+        reason="a friction coefficient; Pahtz & Duran report 0.63, near-universal across their simulations",
     )
     pickup_threshold_factor: float = param(
         0.7,

@@ -365,9 +365,11 @@ $defs:
       - fixed_mpm
       - owen_bagnold
       - pickup_deposition
+      - pahtz_duran
       description: 'how the mixed flow sets the number of moving grains: fixed_mpm (the paper''s reading: the clear-water
-        Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold) or pickup_deposition (Nakagawa
-        & Tsujimoto''s pick-up rate from the fluid shear at the bed = the deposition rate)'
+        Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold), pickup_deposition (Nakagawa
+        & Tsujimoto''s pick-up rate from the fluid shear at the bed = the deposition rate) or pahtz_duran (the moving grains''
+        submerged weight per area (rho u*^2 - tau_c) / mu_b)'
     coupling_balance_tolerance:
       type: number
       maximum: 1.0
@@ -379,6 +381,13 @@ $defs:
       maximum: 1.0
       exclusiveMinimum: 0.0
       description: 'F0 of Nakagawa & Tsujimoto''s pick-up rate [1]; range (0, 1]: their flume data give 0.02-0.04'
+    granular_friction_coefficient:
+      type: number
+      maximum: 2.0
+      exclusiveMinimum: 0.0
+      description: 'mu_b of the pahtz_duran closure: granular shear stress over normal-bed pressure at the base of the transport
+        layer (Pahtz & Duran 2018, Phys. Rev. Fluids 3, 104302) [1]; range (0, 2]: a friction coefficient; Pahtz & Duran report
+        0.63, near-universal across their simulations'
     pickup_threshold_factor:
       type: number
       minimum: 0.0
@@ -670,6 +679,8 @@ $defs:
         $ref: '#/$defs/parameters/coupling_balance_tolerance'
       pickup_coefficient:
         $ref: '#/$defs/parameters/pickup_coefficient'
+      granular_friction_coefficient:
+        $ref: '#/$defs/parameters/granular_friction_coefficient'
       pickup_threshold_factor:
         $ref: '#/$defs/parameters/pickup_threshold_factor'
       coupling_short_fraction:
@@ -683,6 +694,7 @@ $defs:
     - coupling_closure
     - coupling_balance_tolerance
     - pickup_coefficient
+    - granular_friction_coefficient
     - pickup_threshold_factor
     - coupling_short_fraction
     - coupling_max_iterations

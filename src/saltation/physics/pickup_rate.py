@@ -1,5 +1,6 @@
-"""Pick-up rate of bed grains, Nakagawa & Tsujimoto (1980), and the threshold shear of Owen and
-Bagnold's closure: the two ways the mixed flow may set the number of moving grains (docs/model.md §15).
+"""Pick-up rate of bed grains, Nakagawa & Tsujimoto (1980), the threshold shear of Owen and
+Bagnold's closure, and Pähtz & Durán's (2018) transport load: the ways the mixed flow may set the
+number of moving grains (docs/model.md §15).
 
 Nakagawa & Tsujimoto: p_s sqrt(d / (R g)) = F0 tau*_f (1 - k tau*_c / tau*_f)^3 with F0 ~ 0.03 and
 k ~ 0.7, where tau*_f is the Shields number of the *fluid* shear at the bed; the pick-ups per unit
@@ -35,3 +36,19 @@ def pickups_per_area_and_time(
 def threshold_shear_stress(critical_shields, fluid_density, submerged_specific_gravity, gravity, diameter):
     """tau_c = tau*_c rho R g d [Pa]: the fluid shear at the bed of Owen's (1964) and Bagnold's closure."""
     return critical_shields * fluid_density * submerged_specific_gravity * gravity * diameter
+
+
+# Pähtz & Durán (2018, Phys. Rev. Fluids 3, 104302; arXiv:1609.06005): the transport load is
+# (tau - tau_t) / mu_b with mu_b the granular friction coefficient (granular shear stress over
+# normal-bed pressure) at the base of the transport layer, a near-universal constant of their
+# DEM-RANS simulations; 0.63 is the value they report (and use again in Pähtz & Durán 2020, PRL 124,
+# 168001).
+GRANULAR_FRICTION_PAHTZ_DURAN_2018 = 0.63
+
+
+def transport_load_pahtz_duran_2018(total_shear, threshold_shear, friction_coefficient):
+    """The transport load M g~ = (tau - tau_t) / mu_b [Pa]: the submerged weight of the moving grains
+    per unit bed area that the excess shear sustains; zero at and below the threshold."""
+    if friction_coefficient <= 0.0:
+        raise ValueError(f"granular friction coefficient must be > 0, got {friction_coefficient}")
+    return max(total_shear - threshold_shear, 0.0) / friction_coefficient

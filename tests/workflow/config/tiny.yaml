@@ -108,6 +108,7 @@ mixed_flow:
   coupling_balance_tolerance: 0.1   # the closure's balance met to 10 %
   pickup_coefficient: 0.03          # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7      # k, Nakagawa & Tsujimoto (1980)
+  granular_friction_coefficient: 0.63
   seeds: 1
   numerics:
     group_target_saltations: 1500
