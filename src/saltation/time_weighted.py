@@ -26,6 +26,10 @@ class TimeWeighted:
     drag_time_in_bin: np.ndarray  # drag / fluid density integrated over time, per drag bin [m4 s-1]
     totals: np.ndarray  # layout.T_* totals
     counters: np.ndarray  # layout.C_* event counts (bed contacts, collisions, depositions, ...)
+    # layout.M_* totals of the momentum budget (Records.momentum) and the sum of the moving grains'
+    # streamwise velocities at the snapshot (its difference: the change of their stored momentum)
+    momentum: np.ndarray = None
+    grain_velocity_sum: float = 0.0
 
     def __sub__(self, earlier: TimeWeighted) -> TimeWeighted:
         """The statistics accumulated between ``earlier`` and this snapshot."""
@@ -38,6 +42,8 @@ class TimeWeighted:
             self.drag_time_in_bin - earlier.drag_time_in_bin,
             self.totals - earlier.totals,
             self.counters - earlier.counters,
+            None if self.momentum is None else self.momentum - earlier.momentum,
+            self.grain_velocity_sum - earlier.grain_velocity_sum,
         )
 
     def deposition_rate(self) -> float:

@@ -96,7 +96,8 @@ class Tracker:
         self.height_edges = np.arange(n_bins + 1) * width
         below = int(round(1.0 / params.height_bin_over_d))  # drag bins reach 1 d below the datum
         self.drag_edges = np.arange(-below, n_bins + 1) * width
-        self.records = layout.Records(self.hops, self.virtual, self.counters)
+        self.momentum = np.zeros(layout.N_MOMENTUM)
+        self.records = layout.Records(self.hops, self.virtual, self.counters, self.momentum)
         n_cells = int(number_of_cells(params.domain_length, params.grain_diameter))
         self.cells = layout.CellList(
             n_cells,
@@ -135,6 +136,8 @@ class Tracker:
     def reset_statistics(self) -> None:
         """Start the time-weighted statistics afresh (after the pilot's spin-up)."""
         self._statistics_start = self.steps
+        self._momentum_start = self.momentum.copy()
+        self._velocity_sum_start = float(self.state[:, layout.U].sum())
         n_bins = self.height_edges.size - 1
         self.stats = layout.HeightStatistics(
             np.zeros(layout.N_TOTALS), np.zeros(n_bins), np.zeros(n_bins), np.zeros(self.drag_edges.size - 1)
@@ -247,6 +250,8 @@ class Tracker:
             st.drag_time_in_bin.copy(),
             st.totals.copy(),
             self.counters.copy(),
+            self.momentum - self._momentum_start,
+            float(self.state[:, layout.U].sum()) - self._velocity_sum_start,
         )
 
 

@@ -7,12 +7,25 @@ of it; in clear water nothing takes it from the fluid, so tau_g / rho u*^2 > 1 m
 for more momentum than any steady flow can supply. In a steady state the drag on a grain balances
 what it loses at bed contacts plus the slope's pull, so the mean drag per grain over its submerged
 weight measures how hard the bed brakes the grains.
+
+Where the moving grains' streamwise momentum goes (``grain_momentum_budget``): per unit bed area and
+time [Pa], what they receive from the drag (the time-averaged drag the flow loses to them, F_p) and
+from the slope's pull, what they lose at bed contacts (impacts ending a saltation, and the rolling
+contacts: micro-hops, rattles), at grain collisions (a pair of equal grains conserves momentum: a
+check), the drag of a step's rest that a collision acting at the step's end drops, what the deposited
+grains carry away and the re-entrained ones bring, and the change of their stored momentum over the
+window. The grain's momentum is that of its equation of motion, (s + C_M) rho V u (the added mass
+moves with it). The budget closes:
+drag + gravity + entrainment = bed impacts + rolling contacts + collisions + collision remainder
++ deposition + d(momentum)/dt, to round-off with the adaptive step (whose drag statistic is the
+integrator's impulse) and to the fixed step's sampling of the drag at the step's end (its residual).
 """
 
 from __future__ import annotations
 
 import math
 
+from ..impl import layout
 from ..physics.transport_rate import meyer_peter_muller
 
 
@@ -32,6 +45,7 @@ def momentum_budget(statistics, params) -> dict:
         params.submerged_specific_gravity * params.gravity * params.grain_diameter**3
     )
     return {
+        **grain_momentum_budget(statistics, params),
         "grain_shear": grain_shear,
         "grain_shear_fraction": grain_shear / total,
         "drag_per_grain_over_submerged_weight": grain_shear * bed_area / (grains * submerged_weight),
@@ -43,7 +57,87 @@ def momentum_budget(statistics, params) -> dict:
     }
 
 
+def grain_momentum_budget(statistics, params) -> dict:
+    """Where the moving grains' streamwise momentum goes over a stage's window, per unit bed area
+    and time [Pa] (keys: the output's variable names; losses positive)."""
+    rho = params.fluid_density
+    volume = params.shape_factor_3d * params.grain_diameter**3
+    bed_area = params.domain_length * params.slice_width
+    duration = statistics.duration
+    names = list(MOMENTUM_ATTRIBUTES)
+    if statistics.momentum is None or duration <= 0:
+        return dict.fromkeys(names, float("nan"))
+    per_area_time = 1.0 / (duration * bed_area)
+    mass = (params.specific_gravity + params.added_mass_coefficient) * rho * volume  # of the equation of motion
+    m = statistics.momentum
+    gravity_x = params.submerged_specific_gravity * params.gravity * math.sin(params.slope_angle)
+    out = {
+        "momentum_drag": rho * statistics.totals[layout.T_DRAG_TIME] * per_area_time,
+        "momentum_gravity": rho * volume * gravity_x * statistics.totals[layout.T_TIME] * per_area_time,
+        "momentum_entrainment_flux": mass * m[layout.M_ENTRAINED] * per_area_time,
+        "momentum_bed_impact_loss": mass * (m[layout.M_BED_IMPACT_IN] - m[layout.M_BED_IMPACT_OUT]) * per_area_time,
+        "momentum_bed_rolling_loss": mass * (m[layout.M_BED_ROLLING_IN] - m[layout.M_BED_ROLLING_OUT]) * per_area_time,
+        "momentum_grain_collision_loss": mass * (m[layout.M_GRAIN_IN] - m[layout.M_GRAIN_OUT]) * per_area_time,
+        "momentum_collision_remainder_loss": mass
+        * (m[layout.M_REMAINDER_IN] - m[layout.M_REMAINDER_OUT])
+        * per_area_time,
+        "momentum_deposition_flux": mass * m[layout.M_DEPOSITED] * per_area_time,
+        "momentum_storage_rate": mass * statistics.grain_velocity_sum * per_area_time,
+    }
+    gained = out["momentum_drag"] + out["momentum_gravity"] + out["momentum_entrainment_flux"]
+    spent = sum(out[k] for k in MOMENTUM_SINKS)
+    out["momentum_budget_residual"] = gained - spent
+    return out
+
+
+MOMENTUM_SINKS = (
+    "momentum_bed_impact_loss",
+    "momentum_bed_rolling_loss",
+    "momentum_grain_collision_loss",
+    "momentum_collision_remainder_loss",
+    "momentum_deposition_flux",
+    "momentum_storage_rate",
+)
+MOMENTUM_ATTRIBUTES = {  # variable: (units, long name)
+    "momentum_drag": (
+        "Pa",
+        "streamwise drag the moving grains receive per unit bed area, time-averaged (= grain_shear)",
+    ),
+    "momentum_gravity": ("Pa", "streamwise submerged weight (the slope's pull) on the moving grains per unit bed area"),
+    "momentum_entrainment_flux": (
+        "Pa",
+        "streamwise momentum the re-entrained grains bring, per unit bed area and time",
+    ),
+    "momentum_bed_impact_loss": (
+        "Pa",
+        "streamwise momentum the grains lose at bed contacts ending a saltation, per unit bed area and time",
+    ),
+    "momentum_bed_rolling_loss": (
+        "Pa",
+        "streamwise momentum lost at the other bed contacts (micro-hops, rattles), per unit bed area and time",
+    ),
+    "momentum_grain_collision_loss": (
+        "Pa",
+        "streamwise momentum lost in grain-grain collisions per unit bed area and time (zero for equal grains)",
+    ),
+    "momentum_collision_remainder_loss": (
+        "Pa",
+        "drag of the rest of a step that grain collisions acting at the step's end drop, per unit bed area and time",
+    ),
+    "momentum_deposition_flux": (
+        "Pa",
+        "streamwise momentum the deposited grains carry away, per unit bed area and time",
+    ),
+    "momentum_storage_rate": ("Pa", "change of the moving grains' streamwise momentum over the window, per bed area"),
+    "momentum_budget_residual": (
+        "Pa",
+        "drag + gravity + entrainment - bed losses - collisions - deposition - storage (round-off; the fixed step: "
+        "its end-of-step drag sampling)",
+    ),
+}
+
 BUDGET_ATTRIBUTES = {  # variable: (units, long name)
+    **MOMENTUM_ATTRIBUTES,
     "grain_shear": ("Pa", "grains' drag per unit bed area, sum F_x / (L B), time-averaged over the window"),
     "grain_shear_fraction": ("1", "grain shear relative to the total shear rho u*^2"),
     "drag_per_grain_over_submerged_weight": ("1", "mean streamwise drag per moving grain over its submerged weight"),

@@ -33,8 +33,13 @@ from .layout import (
     CONTACTS_SINCE_SALTATION,
     HAS_TAKEOFF,
     JUMP_U,
+    M_BED_IMPACT_IN,
+    M_BED_IMPACT_OUT,
+    M_BED_ROLLING_IN,
+    M_BED_ROLLING_OUT,
     MAX_CONTACTS_PER_STEP,
     TAKEOFF_T,
+    TAKEOFF_Y,
     VG_PARTICLE,
     VG_STAGE,
     VG_T,
@@ -181,6 +186,15 @@ def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, rec
             if apex > state[i, Y_MAX]:
                 state[i, Y_MAX] = apex
         new_event = contacts == 0 or (curved and tc - state[i, TAKEOFF_T] > consts.contact_event_gap)
+        # the momentum budget: an impact ends a flight at least a saltation high (above its take-off,
+        # or above the landing after a placement); every other contact is a rolling contact
+        base = state[i, TAKEOFF_Y] if state[i, HAS_TAKEOFF] != 0.0 else yc
+        if new_event and max(state[i, Y_MAX], yc) - base >= consts.min_hop_height:
+            records.momentum[M_BED_IMPACT_IN] += u_on_path
+            records.momentum[M_BED_IMPACT_OUT] += uo
+        else:
+            records.momentum[M_BED_ROLLING_IN] += u_on_path
+            records.momentum[M_BED_ROLLING_OUT] += uo
         if new_event and (state[i, HAS_TAKEOFF] == 0.0 or tc > state[i, TAKEOFF_T]):
             finish_hop(state, i, (xc, yc, tc, uc, vc, alpha), stage, consts, records)
             counters[C_CONTACT_EVENTS] += 1
@@ -204,10 +218,10 @@ def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, rec
         # caught in a pocket that keeps it bouncing MAX_CONTACTS_PER_STEP times within one step.
         if rebound_speed2 < consts.deposition_speed * consts.deposition_speed:
             counters[C_DEP_SPEED] += 1
-            reentrain(state, i, t0 + duration, world, counters)
+            reentrain(state, i, t0 + duration, world, records)
         elif state[i, CONTACTS_SINCE_SALTATION] >= consts.max_contacts_without_saltation:
             counters[C_DEP_CONTACTS] += 1
-            reentrain(state, i, t0 + duration, world, counters)
+            reentrain(state, i, t0 + duration, world, records)
         elif exhausted:
             counters[C_DEP_POCKET] += 1
-            reentrain(state, i, t0 + duration, world, counters)
+            reentrain(state, i, t0 + duration, world, records)

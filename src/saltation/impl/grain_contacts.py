@@ -35,6 +35,10 @@ from .layout import (
     COLLISIONS_IN_HOP,
     COLLISIONS_IN_STEP,
     JUMP_U,
+    M_GRAIN_IN,
+    M_GRAIN_OUT,
+    M_REMAINDER_IN,
+    M_REMAINDER_OUT,
     MAX_CARRIED_COLLISIONS,
     SEGMENT_T,
     U_START,
@@ -238,6 +242,8 @@ def collide_at(state, i, j, t_contact, t_end, stage, world, records, curved):
         ):
             state[g, COLLISIONS_IN_STEP] += 1.0
             state[g, JUMP_U] += ug - ug_before
+            records.momentum[M_GRAIN_IN] += ug_before
+            records.momentum[M_GRAIN_OUT] += ug
             state[g, X_START] = xg
             state[g, Y_START] = yg
             state[g, U_START] = ug
@@ -250,6 +256,10 @@ def collide_at(state, i, j, t_contact, t_end, stage, world, records, curved):
             # no path to carry on along (re-entrained, out of carried collisions, or the contact would
             # sit in the bed): the collision acts at the end of the step, new velocity, same position
             state[g, JUMP_U] += ug - state[g, U]
+            records.momentum[M_GRAIN_IN] += ug_before
+            records.momentum[M_GRAIN_OUT] += ug
+            records.momentum[M_REMAINDER_IN] += state[g, U]
+            records.momentum[M_REMAINDER_OUT] += ug_before
             state[g, U] = ug
             state[g, V] = vg
             end_segment_here(state, g)

@@ -37,6 +37,8 @@ from .layout import (
     H_V_OUT,
     HAS_TAKEOFF,
     JUMP_U,
+    M_DEPOSITED,
+    M_ENTRAINED,
     SEGMENT_T,
     TAKEOFF_ALPHA,
     TAKEOFF_T,
@@ -125,11 +127,12 @@ def start_hop(state, i, takeoff, period):
 
 
 @kernel
-def reentrain(state, i, t_end, world, counters):
+def reentrain(state, i, t_end, world, records):
     """A deposited grain is re-entrained at once (docs/model.md §10): a random x, just above the bed
     there and clear of every other moving grain, launched with a rebound velocity drawn from the
     pilot's saltation rebounds. It is placed there at the end of the current move (``t_end``) and
     has no path in this step before that (its segment is that point)."""
+    counters = records.counters
     counters[C_DEPOSITIONS] += 1
     consts = world.consts
     launch = world.launch
@@ -159,6 +162,8 @@ def reentrain(state, i, t_end, world, counters):
     else:
         u, v = 0.0, consts.launch_speed
     state[i, JUMP_U] += u - state[i, U]
+    records.momentum[M_DEPOSITED] += state[i, U]
+    records.momentum[M_ENTRAINED] += u
     state[i, X] = x
     state[i, Y] = y
     state[i, U] = u

@@ -121,6 +121,41 @@ N_COUNTERS = len(COUNTER_NAMES)
 T_TIME, T_U_TIME, T_BELOW, T_ABOVE, T_DRAG_TIME = 0, 1, 2, 3, 4
 N_TOTALS = 5
 
+# --- where the moving grains' streamwise momentum goes (float64, Records.momentum; docs/model.md §15) --
+# Sums of the streamwise velocity [m s-1] just before and just after each jump: at bed contacts that
+# end a saltation (an impact) and at every other bed contact (micro-hops, rattles, repeated contacts:
+# the rolling contacts), at grain collisions (the pair's exchange: zero in sum for equal grains), where
+# a collision acting at the step's end drops the rest of the step's drag and pull (from the segment's
+# end velocity to the one at the contact), and of the grains deposited and re-entrained. Kept as
+# separate sums, not as differences, so that the kernels' arithmetic of the jumps (layout.JUMP_U) is
+# left as it was to the last bit. Times (s + C_M) rho V they are momenta; the drag is the statistics'
+# own (T_DRAG_TIME), and analysis/momentum_budget.py closes the budget with it.
+MOMENTUM_NAMES = (
+    "bed_impact_in",
+    "bed_impact_out",
+    "bed_rolling_in",
+    "bed_rolling_out",
+    "grain_collision_in",
+    "grain_collision_out",
+    "collision_remainder_in",
+    "collision_remainder_out",
+    "deposited",
+    "entrained",
+)
+(
+    M_BED_IMPACT_IN,
+    M_BED_IMPACT_OUT,
+    M_BED_ROLLING_IN,
+    M_BED_ROLLING_OUT,
+    M_GRAIN_IN,
+    M_GRAIN_OUT,
+    M_REMAINDER_IN,
+    M_REMAINDER_OUT,
+    M_DEPOSITED,
+    M_ENTRAINED,
+) = range(10)
+N_MOMENTUM = len(MOMENTUM_NAMES)
+
 MAX_CONTACTS_PER_STEP = 16
 
 
@@ -186,8 +221,9 @@ LaunchSample = namedtuple("LaunchSample", ["u", "v", "n"])
 # Everything a grain moves through, read-only within a kernel call; eddies, lift and wet_restitution
 # are the options (None when off).
 World = namedtuple("World", ["consts", "flow", "bed", "launch", "eddies", "lift", "wet_restitution"])
-# What the kernels write and the driver drains: hop rows, virtual grains, counters.
-Records = namedtuple("Records", ["hops", "virtual", "counters"])
+# What the kernels write and the driver drains: hop rows, virtual grains, counters, and the momentum
+# budget's totals (M_*), accumulated from the stage's start like the counters.
+Records = namedtuple("Records", ["hops", "virtual", "counters", "momentum"])
 # Time-weighted statistics by height and totals: the existence density and velocity on the bins from
 # y = 0, the drag on bins of the same width from consts.drag_bins_origin (1 d lower, since grains
 # resting in the irregular bed's low pockets sit below y = 0 and their drag belongs to the budget).
