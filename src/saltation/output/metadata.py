@@ -193,6 +193,8 @@ NO_STANDARD_NAME = (
             "total_shear_at_bed",
             "particle_*",
             "grain_shear*",
+            "momentum_*",
+            "total_shear",
             "drag_per_grain*",
             "transport_rate*",
             "over_budget*",
