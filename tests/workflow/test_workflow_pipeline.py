@@ -39,6 +39,7 @@ FIGURES = [
     "fig11_saltation_height_corrected",
     "fig_grain_velocity_transport",
     "fig_validation",
+    "fig_momentum_budget",
 ]
 
 
@@ -476,6 +477,7 @@ def test_coupling_keys_rerun_only_the_mixed_flow_runs_and_what_reads_them(study,
         "fig_grain_velocity_transport",
         "validation",
         "fig_validation",
+        "fig_momentum_budget",
         "claims",
     }, jobs
 

@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from saltation.analysis.momentum_budget import MOMENTUM_ATTRIBUTES
 from saltation.impl.layout import STAGE_GROUP, STAGE_PILOT
 
 REPO = Path(__file__).resolve().parents[2]
@@ -88,6 +89,8 @@ def synthetic_run(bed, shields, seed, saltations):
         stage_converged=1.0,
         wall_time=0.5,
     )
+    # where the grains' momentum goes [Pa]: drag = bed losses, nothing else
+    group.update(dict.fromkeys(MOMENTUM_ATTRIBUTES, 0.0), momentum_drag=10.0, momentum_bed_impact_loss=10.0)
     for name, value in group.items():
         run[name] = ("stage", [np.nan, value])
     return run
@@ -639,3 +642,47 @@ def test_the_claims_markdown_becomes_html_tables_lists_and_headings():
     assert "<h2>Claims</h2>" in out
     assert "<tr><th>#</th><th>verdict</th></tr><tr><td>1</td><td><b>not reproduced</b></td></tr></table>" in out
     assert "<ul><li>FAIL: a check</li><ul><li>rho: nan</li></ul></ul>" in out
+
+
+# --- where the grains' momentum goes -------------------------------------------------------------
+def momentum_datasets():
+    """The mixed-flow dataset with the momentum terms of a budget that closes (drag 0.6 rho u*^2 =
+    impacts 0.4 + rolling 0.15 + deposition 0.1 - entrainment 0.05), and the sweep's."""
+    mx = mixed_flow_correction_dataset()
+    total = np.array([1.0, 2.0, 4.0])
+    mx["total_shear"] = ("shields", total)
+    shares = dict(
+        momentum_drag=0.6,
+        momentum_gravity=0.0,
+        momentum_bed_impact_loss=0.4,
+        momentum_bed_rolling_loss=0.15,
+        momentum_deposition_flux=0.1,
+        momentum_entrainment_flux=0.05,
+    )
+    for name in MOMENTUM_ATTRIBUTES:
+        mx[f"{name}_mixed"] = (("bed_model", "shields"), per_bed(shares.get(name, 0.0)) * total)
+    st = saltation_statistics_dataset()
+    for name in ("momentum_drag", "momentum_bed_impact_loss"):
+        st[name] = (("flow", "bed_model", "shields"), (per_bed(0.9) * total)[None])
+    return mx, st
+
+
+def test_the_momentum_figure_shows_every_term_over_rho_ustar2(tmp_path):
+    import fig_momentum_budget
+
+    # arrange
+    mx, st = momentum_datasets()
+    # act
+    terms = fig_momentum_budget.mixed_terms(mx, "regular")
+    paths = {name: tmp_path / f"{name}.nc" for name in ("mixed", "clear")}
+    mx.to_netcdf(paths["mixed"])
+    st.to_netcdf(paths["clear"])
+    out = SimpleNamespace(png=str(tmp_path / "f.png"), pdf=str(tmp_path / "f.pdf"))
+    fig_momentum_budget.main(
+        SimpleNamespace(input=SimpleNamespace(**paths), output=out, params=SimpleNamespace(figure={"dpi": 50}))
+    )
+    # assert: each term a share of rho u*^2, the net deposition formed from its two fluxes; the figure drawn
+    np.testing.assert_allclose(terms["momentum_drag"], 0.6)
+    np.testing.assert_allclose(terms["momentum_net_deposition"], 0.05)
+    np.testing.assert_allclose(terms["fluid_bed_shear"], 0.6)
+    assert Path(out.png).stat().st_size > 0 and Path(out.pdf).stat().st_size > 0

@@ -50,6 +50,7 @@ FIGURES = {
     "fig11_saltation_height_corrected": "Fig. 11 (corrected)",
     "fig_grain_velocity_transport": "grain velocity and transport rate",
     "fig_validation": "validation against flume data",
+    "fig_momentum_budget": "where the grains' momentum goes",
 }
 # The study's model variant and the studies it is compared with (workflow/rules/validation.smk).
 VALIDATION = config["validation"]

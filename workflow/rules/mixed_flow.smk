@@ -116,3 +116,24 @@ rule fig_grain_velocity_transport:
         runtime=5,
     script:
         "../scripts/fig_grain_velocity_transport.py"
+
+
+rule fig_momentum_budget:
+    """Where the moving grains' momentum goes (drag, bed impacts and rolling contacts, grain
+    collisions, deposition, storage) beside the fluid shear at the bed and rho u*^2."""
+    input:
+        mixed=DATASETS["mixed_flow_correction"],
+        clear=DATASETS["saltation_statistics"],
+    output:
+        png=report(f"{RESULTS}/figures/fig_momentum_budget.png", caption="../report/fig_momentum_budget.rst", category="Figures"),
+        pdf=f"{RESULTS}/figures/fig_momentum_budget.pdf",
+    params:
+        figure=figure_params(),
+    log:
+        f"{RESULTS}/logs/figures/fig_momentum_budget.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/fig_momentum_budget.py"

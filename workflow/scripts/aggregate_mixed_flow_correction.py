@@ -16,6 +16,7 @@ import xarray as xr
 import run_check
 import studylib
 from run_reader import open_run
+from saltation.analysis.momentum_budget import MOMENTUM_ATTRIBUTES
 
 logger = logging.getLogger(__name__)
 
@@ -53,6 +54,18 @@ SUMMARY = (
 )
 
 
+def total_shear_of(run):
+    """rho u*^2 of a run file [Pa], u*^2 = tau* R g d."""
+    attrs = run.attrs
+    ustar2 = (
+        float(run["shields"].values)
+        * (float(attrs["param_specific_gravity"]) - 1)
+        * float(attrs["param_gravity"])
+        * float(attrs["param_grain_diameter"])
+    )
+    return float(attrs["param_fluid_density"]) * ustar2
+
+
 def mixed_flow_correction(runs, clear_water, layout):
     """The dataset of Fig. 12 and the corrected Figs. 10-11 from the coupled runs (paths or open run
     Datasets, ordered bed model x Shields number x seed as `layout` lists them) and the sweep's
@@ -67,6 +80,8 @@ def mixed_flow_correction(runs, clear_water, layout):
     iterations = np.full(shape, np.nan)
     flags = np.zeros(shape)
     final_change = np.full(shape, np.nan)
+    momentum = {k: np.full(shape, np.nan) for k in MOMENTUM_ATTRIBUTES}  # the converged run's group stage
+    total_shear = np.full(len(shields), np.nan)
     u_mixed = np.full(shape + (HEIGHTS_OVER_D.size,), np.nan)
     u_clear = np.full(shape + (HEIGHTS_OVER_D.size,), np.nan)
     hashes, d = [], None
@@ -89,6 +104,10 @@ def mixed_flow_correction(runs, clear_water, layout):
                 budget[name, "clear"][ib, it, js] = history[0]
             for name in SCALARS:
                 scalars[name][ib, it, js] = float(run[name])
+            for name in MOMENTUM_ATTRIBUTES:
+                if name in run:  # run files of engines before the momentum budget have none
+                    momentum[name][ib, it, js] = float(run[name].sel(stage="group"))
+            total_shear[it] = total_shear_of(run)
             iterations[ib, it, js] = run.sizes["coupling_iteration"]
             if "quality_flags" in run:  # the last iteration's group stage (saltation.run_quality)
                 flags[ib, it, js] = int(run["quality_flags"].sel(stage="group"))
@@ -150,6 +169,30 @@ def mixed_flow_correction(runs, clear_water, layout):
         ds[f"{name}_{which}_per_seed"] = (
             ("bed_model", "shields", "seed"),
             values,
+            {"units": units, "long_name": f"{long_name}, {where}, one coupled run"},
+        )
+    ds["total_shear"] = (
+        "shields",
+        total_shear,
+        {"units": "Pa", "long_name": "total shear at the bed rho u*^2 (what the flow supplies)"},
+    )
+    ds["fluid_bed_shear_mixed"] = (
+        ("bed_model", "shields"),
+        np.nanmean(scalars["fluid_bed_shear_fraction"], axis=-1) * total_shear[None, :],
+        {"units": "Pa", "long_name": "fluid shear at the bed of the converged mixed flow, mean over seeds"},
+    )
+    for name, (units, long_name) in MOMENTUM_ATTRIBUTES.items():
+        mean, se, _ = studylib.seed_mean_se(momentum[name], axis=-1)
+        where = "converged mixed flow (last iteration's group stage)"
+        ds[f"{name}_mixed"] = (("bed_model", "shields"), mean, {"units": units, "long_name": f"{long_name}, {where}"})
+        ds[f"{name}_mixed_se"] = (
+            ("bed_model", "shields"),
+            se,
+            {"units": units, "long_name": f"seed-to-seed standard error of {name}_mixed"},
+        )
+        ds[f"{name}_mixed_per_seed"] = (
+            ("bed_model", "shields", "seed"),
+            momentum[name],
             {"units": units, "long_name": f"{long_name}, {where}, one coupled run"},
         )
     over = (budget["grain_shear_fraction", "clear"] > 1).sum(axis=-1)

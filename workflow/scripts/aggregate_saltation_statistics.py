@@ -14,7 +14,7 @@ import xarray as xr
 import run_check
 import studylib
 from run_reader import read_run
-from saltation.analysis.momentum_budget import BUDGET_ATTRIBUTES
+from saltation.analysis.momentum_budget import BUDGET_ATTRIBUTES, MOMENTUM_ATTRIBUTES
 
 logger = logging.getLogger(__name__)
 
@@ -71,6 +71,8 @@ BUDGET = {
         "transport_rate",
         "transport_rate_over_mpm",
         "over_budget",
+        "grain_shear",
+        *MOMENTUM_ATTRIBUTES,  # where the grains' momentum goes [Pa]
     )
 }
 TITLE = "Saltation length, height and contact velocities over the Shields-number sweep (Figs. 9-11)"
