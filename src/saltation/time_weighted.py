@@ -77,6 +77,13 @@ class TimeWeighted:
             return float("nan")
         return float(fluid_density * self.totals[layout.T_DRAG_TIME] / (self.duration * bed_area))
 
+    def momentum_sums(self) -> dict:
+        """The momentum budget's velocity sums over the window by name (layout.MOMENTUM_NAMES) [m s-1];
+        empty without them."""
+        if self.momentum is None:
+            return {}
+        return {name: float(self.momentum[k]) for k, name in enumerate(layout.MOMENTUM_NAMES)}
+
     def mean_particle_velocity(self) -> float:
         t = self.totals[layout.T_TIME]
         return float(self.totals[layout.T_U_TIME] / t) if t > 0 else float("nan")

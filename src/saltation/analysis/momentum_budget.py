@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import math
 
-from ..impl import layout
 from ..physics.transport_rate import meyer_peter_muller
 
 
@@ -65,23 +64,23 @@ def grain_momentum_budget(statistics, params) -> dict:
     bed_area = params.domain_length * params.slice_width
     duration = statistics.duration
     names = list(MOMENTUM_ATTRIBUTES)
-    if statistics.momentum is None or duration <= 0:
+    m = statistics.momentum_sums()
+    if not m or duration <= 0:
         return dict.fromkeys(names, float("nan"))
     per_area_time = 1.0 / (duration * bed_area)
     mass = (params.specific_gravity + params.added_mass_coefficient) * rho * volume  # of the equation of motion
-    m = statistics.momentum
     gravity_x = params.submerged_specific_gravity * params.gravity * math.sin(params.slope_angle)
     out = {
-        "momentum_drag": rho * statistics.totals[layout.T_DRAG_TIME] * per_area_time,
-        "momentum_gravity": rho * volume * gravity_x * statistics.totals[layout.T_TIME] * per_area_time,
-        "momentum_entrainment_flux": mass * m[layout.M_ENTRAINED] * per_area_time,
-        "momentum_bed_impact_loss": mass * (m[layout.M_BED_IMPACT_IN] - m[layout.M_BED_IMPACT_OUT]) * per_area_time,
-        "momentum_bed_rolling_loss": mass * (m[layout.M_BED_ROLLING_IN] - m[layout.M_BED_ROLLING_OUT]) * per_area_time,
-        "momentum_grain_collision_loss": mass * (m[layout.M_GRAIN_IN] - m[layout.M_GRAIN_OUT]) * per_area_time,
+        "momentum_drag": statistics.grain_shear(rho, bed_area),
+        "momentum_gravity": rho * volume * gravity_x * statistics.mean_grains() / bed_area,
+        "momentum_entrainment_flux": mass * m["entrained"] * per_area_time,
+        "momentum_bed_impact_loss": mass * (m["bed_impact_in"] - m["bed_impact_out"]) * per_area_time,
+        "momentum_bed_rolling_loss": mass * (m["bed_rolling_in"] - m["bed_rolling_out"]) * per_area_time,
+        "momentum_grain_collision_loss": mass * (m["grain_collision_in"] - m["grain_collision_out"]) * per_area_time,
         "momentum_collision_remainder_loss": mass
-        * (m[layout.M_REMAINDER_IN] - m[layout.M_REMAINDER_OUT])
+        * (m["collision_remainder_in"] - m["collision_remainder_out"])
         * per_area_time,
-        "momentum_deposition_flux": mass * m[layout.M_DEPOSITED] * per_area_time,
+        "momentum_deposition_flux": mass * m["deposited"] * per_area_time,
         "momentum_storage_rate": mass * statistics.grain_velocity_sum * per_area_time,
     }
     gained = out["momentum_drag"] + out["momentum_gravity"] + out["momentum_entrainment_flux"]
