@@ -85,3 +85,7 @@ def test_a_coupled_run_under_the_granular_friction_count_ends_at_its_count():
     assert abs(math.log(wanted / coupled.simulation.n_grains)) < max(
         params.coupling_balance_tolerance, 1.0 / coupled.simulation.n_grains
     )
+
+
+def test_the_parameters_default_is_the_papers_friction_coefficient():
+    assert RunParameters().granular_friction_coefficient == GRANULAR_FRICTION_PAHTZ_DURAN_2018

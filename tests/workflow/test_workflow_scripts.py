@@ -674,9 +674,9 @@ def test_the_momentum_figure_shows_every_term_over_rho_ustar2(tmp_path):
     mx, st = momentum_datasets()
     # act
     terms = fig_momentum_budget.mixed_terms(mx, "regular")
-    paths = {name: tmp_path / f"{name}.nc" for name in ("mixed", "clear")}
+    paths = {name: tmp_path / f"{name}.nc" for name in ("mixed", "sweep")}
     mx.to_netcdf(paths["mixed"])
-    st.to_netcdf(paths["clear"])
+    st.to_netcdf(paths["sweep"])
     out = SimpleNamespace(png=str(tmp_path / "f.png"), pdf=str(tmp_path / "f.pdf"))
     fig_momentum_budget.main(
         SimpleNamespace(input=SimpleNamespace(**paths), output=out, params=SimpleNamespace(figure={"dpi": 50}))

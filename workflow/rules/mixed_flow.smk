@@ -123,7 +123,7 @@ rule fig_momentum_budget:
     collisions, deposition, storage) beside the fluid shear at the bed and rho u*^2."""
     input:
         mixed=DATASETS["mixed_flow_correction"],
-        clear=DATASETS["saltation_statistics"],
+        sweep=DATASETS["saltation_statistics"],
     output:
         png=report(f"{RESULTS}/figures/fig_momentum_budget.png", caption="../report/fig_momentum_budget.rst", category="Figures"),
         pdf=f"{RESULTS}/figures/fig_momentum_budget.pdf",

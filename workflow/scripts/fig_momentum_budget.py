@@ -42,7 +42,7 @@ def mixed_terms(ds, bed):
 def main(snakemake):
     plt = studylib.setup_matplotlib()
     opts = snakemake.params.figure
-    with xr.open_dataset(snakemake.input.mixed) as mx, xr.open_dataset(snakemake.input.clear) as st:
+    with xr.open_dataset(snakemake.input.mixed) as mx, xr.open_dataset(snakemake.input.sweep) as st:
         mx, st = mx.load(), st.load()
     beds = list(mx["bed_model"].values)
     fig, axes = plt.subplots(1, len(beds), figsize=(3.7 * len(beds), 3.6), sharey=True, squeeze=False)
