@@ -121,10 +121,11 @@ mixed_flow:                        # the two-way coupled runs behind Fig. 12 and
                                    # iterations is below the tolerance (last_change: one iteration's, as before)
   coupling_max_iterations: 20      # short iterations are cheap; the count may move twice before the flow settles
   coupling_short_fraction: 0.3     # iterations before the flow settles at this fraction of the length
-  coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition
+  coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition, pahtz_duran
   coupling_balance_tolerance: 0.1  # the closure's balance met to 10 %
   pickup_coefficient: 0.03         # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7     # k, Nakagawa & Tsujimoto (1980)
+  granular_friction_coefficient: 0.63  # mu_b of pahtz_duran, Pähtz & Durán (2018)
   seeds: 7                         # each coupled run is 4-20 whole runs; the ratio is paired within a run
   numerics:                        # overrides of `numerics` for every coupling iteration (keeps the
     group_target_saltations: 2000  # whole study with coupling within 15 min on 2 cores)
