@@ -121,6 +121,7 @@ mixed_flow:                        # the two-way coupled runs behind Fig. 12 and
   coupling_max_iterations: 12
   coupling_short_fraction: 0.3     # iterations before the flow settles at this fraction of the length
   coupling_closure: owen_bagnold   # owen_bagnold (default: the budget closes), fixed_mpm (the paper), pickup_deposition
+  fluid_closure: prandtl_wall      # the paper (PSI cell, wall at y_r + k_s/30); li_sawamoto, duran_andreotti_claudin (docs/mixed_flow.md)
   coupling_balance_tolerance: 0.1  # the closure's balance met to 10 %
   pickup_coefficient: 0.03         # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7     # k, Nakagawa & Tsujimoto (1980)

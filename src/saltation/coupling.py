@@ -26,7 +26,7 @@ import numpy as np
 
 from .analysis.momentum_budget import momentum_budget
 from .closures import CountSearch, closure_balance, imbalance
-from .flow.mixed_flow import MixedFlowSolution, solve_mixed_flow
+from .flow.mixed_flow import MixedFlowSolution, solve_mixed_flow_of_run
 from .flow.profile import FlowProfile, clear_water_profile
 from .impl import layout
 from .simulation import SimulationResult, simulate
@@ -143,7 +143,7 @@ def run_coupled(params, progress=None) -> CoupledResult:
     for iteration in range(1, params.coupling_max_iterations + 1):
         if iteration > 1:
             result = simulate(params if settled else short, flow, progress, n_grains=search.n)
-        solution = solve_mixed_flow(params, *drag_of(result))
+        solution = solve_mixed_flow_of_run(params, result)  # with the fluid closure params.fluid_closure
         balance = closure_balance(params, result.group, solution)
         record = iteration_record(iteration, result, flow, solution, balance, params)
         record["count_bracketed"] = int(search.bracketed)

@@ -27,6 +27,8 @@ from . import resources
 BED_MODELS = ("temporarily_set", "regular", "irregular")
 # How the coupled (mixed-flow) runs set the number of moving grains (coupling/closures.py).
 GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition")
+# How the mixed flow closes the fluid stress (flow/mixed_flow.py, flow/fluid_closures.py).
+FLUID_CLOSURES = ("prandtl_wall", "li_sawamoto", "duran_andreotti_claudin")
 # The readings of the irregular bed's garbled eqs. (1)-(3) (beds/irregular.py, docs/model.md §7, §17).
 IRREGULAR_BED_READINGS = (
     "absolute_redrawn",
@@ -734,6 +736,17 @@ class RunParameters:
         "pickup_deposition (Nakagawa & Tsujimoto's pick-up rate from the fluid shear at the bed = the deposition rate)",
         "mixed_flow",
         choices=GRAIN_COUNT_CLOSURES,
+    )
+    fluid_closure: str = param(
+        "prandtl_wall",
+        "",
+        "how the mixed flow closes the fluid stress: prandtl_wall (the paper's PSI-cell reading: a mixing length "
+        "kappa (y - y_r) sqrt(1 - y/h) from a no-slip wall at y_r + k_s/30 that ignores the grains), li_sawamoto "
+        "(the fluid reaches into the bed's top layer, l = kappa int (phi_max - phi)/phi_max dy, the resting grains' "
+        "hindered drag; Maurin et al. 2015) or duran_andreotti_claudin (the same balance with dl/dy = kappa [1 - "
+        "exp(-sqrt(U l / (7 nu)))]; Duran, Andreotti & Claudin 2012)",
+        "mixed_flow",
+        choices=FLUID_CLOSURES,
     )
     coupling_balance_tolerance: float = param(
         0.1,

@@ -368,6 +368,17 @@ $defs:
       description: 'how the mixed flow sets the number of moving grains: fixed_mpm (the paper''s reading: the clear-water
         Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold) or pickup_deposition (Nakagawa
         & Tsujimoto''s pick-up rate from the fluid shear at the bed = the deposition rate)'
+    fluid_closure:
+      type: string
+      enum:
+      - prandtl_wall
+      - li_sawamoto
+      - duran_andreotti_claudin
+      description: 'how the mixed flow closes the fluid stress: prandtl_wall (the paper''s PSI-cell reading: a mixing length
+        kappa (y - y_r) sqrt(1 - y/h) from a no-slip wall at y_r + k_s/30 that ignores the grains), li_sawamoto (the fluid
+        reaches into the bed''s top layer, l = kappa int (phi_max - phi)/phi_max dy, the resting grains'' hindered drag; Maurin
+        et al. 2015) or duran_andreotti_claudin (the same balance with dl/dy = kappa [1 - exp(-sqrt(U l / (7 nu)))]; Duran,
+        Andreotti & Claudin 2012)'
     coupling_balance_tolerance:
       type: number
       maximum: 1.0
@@ -666,6 +677,8 @@ $defs:
         $ref: '#/$defs/parameters/coupling_tolerance'
       coupling_closure:
         $ref: '#/$defs/parameters/coupling_closure'
+      fluid_closure:
+        $ref: '#/$defs/parameters/fluid_closure'
       coupling_balance_tolerance:
         $ref: '#/$defs/parameters/coupling_balance_tolerance'
       pickup_coefficient:
@@ -681,6 +694,7 @@ $defs:
     - coupling_relaxation
     - coupling_tolerance
     - coupling_closure
+    - fluid_closure
     - coupling_balance_tolerance
     - pickup_coefficient
     - pickup_threshold_factor

@@ -55,6 +55,7 @@ def grain_velocity_transport(statistics, correction, critical_shields):
     studylib.add_fernandez_luque_van_beek(ds, shields, critical_shields, ("flow", "bed_model", "shields"))
     ds.attrs["critical_shields"] = float(critical_shields)
     ds.attrs["coupling_closure"] = correction.attrs.get("coupling_closure", "")
+    ds.attrs["fluid_closure"] = correction.attrs.get("fluid_closure", "prandtl_wall")
     ds.attrs["grain_diameter"] = statistics.attrs["grain_diameter"]
     ds.attrs["engine_source_hash"] = studylib.engine_hash_attr(
         studylib.engine_hashes(statistics.attrs.get("engine_source_hash", ""))

@@ -64,6 +64,7 @@ def mixed_flow_correction(runs, clear_water, layout):
     scalars = {k: np.full(shape, np.nan) for k in SCALARS}
     budget = {(k, which): np.full(shape, np.nan) for k in BUDGET for which in ("mixed", "clear")}
     closures = set()
+    fluid_closures = set()
     iterations = np.full(shape, np.nan)
     flags = np.zeros(shape)
     final_change = np.full(shape, np.nan)
@@ -77,6 +78,7 @@ def mixed_flow_correction(runs, clear_water, layout):
             d = float(run.attrs["param_grain_diameter"])
             hashes.append(run.attrs["engine_source_hash"])
             closures.add(run.attrs.get("coupling_closure", "fixed_mpm"))
+            fluid_closures.add(run.attrs.get("fluid_closure", "prandtl_wall"))
             for name, (var, _) in RATIOS.items():
                 history = run[var].values
                 reference = float(run[var.replace("coupling_", "same_count_clear_water_")])
@@ -229,6 +231,7 @@ def mixed_flow_correction(runs, clear_water, layout):
     ds.attrs["engine_source_hash"] = studylib.engine_hash_attr(hashes)
     ds.attrs["grain_diameter"] = d
     ds.attrs["coupling_closure"] = ", ".join(sorted(closures))
+    ds.attrs["fluid_closure"] = ", ".join(sorted(fluid_closures))
     return ds
 
 

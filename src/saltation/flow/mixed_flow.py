@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..analysis.solid_fraction import bed_top_layer_centres, moving_grain_solid_fraction, spheres_solid_fraction_at
+from . import fluid_closures as fc
 from .profile import FlowProfile, profile_grid
 
 
@@ -36,6 +38,15 @@ class MixedFlowSolution:
     fluid_shear_at_bed: float  # τ_f at bed_height [Pa]
     particle_shear_at_bed: float  # ∫_bed^h F_p dy [Pa]
     total_shear_at_bed: float  # ρ g I_e (h − bed_height) [Pa]
+    fluid_closure: str = "prandtl_wall"  # parameters.fluid_closure
+    # the grain-aware closures only (flow/fluid_closures.py): the drag on the bed's resting grains per
+    # unit bed area [Pa], the largest |tau_f + tau_p - rho u*^2 (1 - y/h)| / rho u*^2 over the heights
+    # above the dense bed, the solid fractions on the profile grid and the solver's own solution
+    bed_grain_shear: float = 0.0
+    stress_balance_error: float = float("nan")
+    solid_fraction_moving: np.ndarray | None = None
+    solid_fraction_bed: np.ndarray | None = None
+    volume_averaged: object | None = None
 
     @property
     def fluid_share_at_bed(self) -> float:
@@ -52,7 +63,8 @@ def drag_above(y, edges, drag_density):
 
 
 def solve_mixed_flow(params, edges, drag_density) -> MixedFlowSolution:
-    """U(y) of the mixed flow for the particle drag ``drag_density`` (N m⁻³) on the height bins ``edges``."""
+    """U(y) of the mixed flow for the particle drag ``drag_density`` (N m⁻³) on the height bins ``edges``,
+    with the paper's closure (``fluid_closure: prandtl_wall``: a no-slip wall at y_r + k_s/30)."""
     edges = np.asarray(edges, dtype=float)
     drag_density = np.nan_to_num(np.asarray(drag_density, dtype=float))
     rho = params.fluid_density
@@ -98,3 +110,90 @@ def _bins_on_grid(y, edges, values):
     k = np.searchsorted(edges, y, side="right") - 1
     inside = (k >= 0) & (k < len(values))
     return np.where(inside, values[np.clip(k, 0, len(values) - 1)], 0.0)
+
+
+def solve_mixed_flow_of_run(params, result) -> MixedFlowSolution:
+    """The mixed flow a run's grains imply, with the fluid closure ``params.fluid_closure``: the paper's
+    (``prandtl_wall``, from the run's drag alone) or a grain-aware one (flow/fluid_closures.py), which
+    also needs the moving grains' solid fraction (from the run's occupancy) and the bed's top layer."""
+    edges, _, spread = result.group.drag_profile(params)
+    closure = params.fluid_closure
+    if closure == "prandtl_wall":
+        return solve_mixed_flow(params, edges, spread)
+    st = result.group.statistics
+    bed_area = params.domain_length * params.slice_width
+    phi_edges, phi_moving = moving_grain_solid_fraction(
+        st.height_edges, st.time_in_bin, st.duration, params.grain_diameter, bed_area
+    )
+    return solve_grain_aware_mixed_flow(
+        params, edges, spread, phi_edges, phi_moving, bed_top_layer_centres(result.bed, params), closure
+    )
+
+
+def solve_grain_aware_mixed_flow(
+    params, edges, drag_density, phi_edges, phi_moving, bed_centres, closure
+) -> MixedFlowSolution:
+    """The mixed flow of a grain-aware closure: the volume-averaged momentum balance solved implicitly
+    from half a diameter inside the dense bed (below the bed's top layer's mean centre height) to the
+    surface (flow/fluid_closures.py), returned on the engine's profile grid."""
+    edges = np.asarray(edges, dtype=float)
+    drag_density = np.nan_to_num(np.asarray(drag_density, dtype=float))
+    rho = params.fluid_density
+    g_slope = params.gravity * params.energy_slope
+    h = params.flow_depth
+    d = params.grain_diameter
+    ustar = params.friction_velocity
+    bed_area = params.domain_length * params.slice_width
+    bed_centres = np.asarray(bed_centres, dtype=float)
+    dense_top = float(np.mean(bed_centres)) if bed_centres.size else 0.0
+    # no bed grains: a bed of no porosity, a no-slip wall at the datum
+    depth_into_bed = fc.DEPTH_INTO_BED_OVER_D * d if bed_centres.size else 0.0
+    nodes = fc.solver_grid(dense_top - depth_into_bed, dense_top, h, d, params.kinematic_viscosity / ustar)
+    phi_bed = spheres_solid_fraction_at(nodes, bed_centres, d, bed_area) if bed_centres.size else np.zeros_like(nodes)
+    # the dense bed below the top layer's mean centre height, and no part of the top layer denser than it
+    phi_bed = np.where(nodes < dense_top, fc.PHI_MAX, np.minimum(phi_bed, fc.PHI_MAX))
+    phi_mov = _bins_on_grid(nodes, np.asarray(phi_edges, float), np.asarray(phi_moving, float))
+    bounds = np.concatenate([[nodes[0]], 0.5 * (nodes[1:] + nodes[:-1]), [nodes[-1]]])
+    drag_cells = -np.diff(drag_above(bounds, edges, drag_density))
+    flow = fc.solve_volume_averaged_flow(
+        nodes,
+        closure,
+        phi_bed,
+        phi_mov,
+        drag_cells,
+        rho=rho,
+        g_slope=g_slope,
+        depth=h,
+        viscosity=params.kinematic_viscosity,
+        diameter=d,
+        drag_coefficient_inf=params.drag_coefficient_inf,
+        dense_bed_top=dense_top,
+        friction_velocity=ustar,
+    )
+    y = profile_grid(params)
+    velocity = np.interp(y, flow.y, flow.velocity)
+    fluid_stress = np.interp(y, np.concatenate([flow.faces, [h]]), np.concatenate([flow.fluid_shear, [0.0]]))
+    clear_stress = rho * g_slope * np.clip(h - y, 0.0, None)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(clear_stress > 0, np.sqrt(np.clip(fluid_stress, 0.0, None) / clear_stress), 1.0)
+    ratio = np.where(y >= h, 1.0, ratio)
+    # the bed height of the grain-count closures stays the paper's, y_r + k_s/30: the shear the fluid
+    # delivers to the bed there is its stress plus the drag on the bed grains above it
+    bed = params.theoretical_bed + params.roughness_height / 30.0
+    particle_at_bed = float(drag_above(np.array([bed]), edges, drag_density)[0])
+    total_at_bed = rho * g_slope * (h - bed)
+    return MixedFlowSolution(
+        profile=FlowProfile(y=y, velocity=velocity, name="mixed_flow", fluid_friction_velocity=ustar * ratio),
+        fluid_shear=fluid_stress,
+        particle_drag=_bins_on_grid(y, edges, drag_density),
+        bed_height=float(bed),
+        fluid_shear_at_bed=float(total_at_bed - particle_at_bed),
+        particle_shear_at_bed=particle_at_bed,
+        total_shear_at_bed=float(total_at_bed),
+        fluid_closure=closure,
+        bed_grain_shear=float(flow.bed_drag_above[0]),
+        stress_balance_error=fc.stress_balance_error(flow, rho, g_slope, h, ustar, above=dense_top),
+        solid_fraction_moving=_bins_on_grid(y, np.asarray(phi_edges, float), np.asarray(phi_moving, float)),
+        solid_fraction_bed=spheres_solid_fraction_at(y, bed_centres, d, bed_area),
+        volume_averaged=flow,
+    )

@@ -573,6 +573,23 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
         "mpm_grains": (coupled.mpm_grains, "1", "the clear-water Meyer-Peter & Mueller count of the first iteration"),
         "min_fluid_shear": (float(np.min(sol.fluid_shear)), "Pa", "smallest fluid shear stress over the depth"),
     }
+    if sol.fluid_closure != "prandtl_wall":
+        scalars["bed_grain_shear"] = (
+            sol.bed_grain_shear,
+            "Pa",
+            "drag of the fluid on the resting grains of the bed per unit bed area (grain-aware fluid closure)",
+        )
+        scalars["stress_balance_error"] = (
+            sol.stress_balance_error,
+            "1",
+            "largest |tau_f + tau_p - rho u*^2 (1 - y/h)| / (rho u*^2) above the dense bed, tau_p the grains' "
+            "drag above",
+        )
+        for name, values, long_name in (
+            ("solid_fraction_moving", sol.solid_fraction_moving, "solid fraction of the moving grains"),
+            ("solid_fraction_bed", sol.solid_fraction_bed, "solid fraction of the bed's top layer"),
+        ):
+            ds[name] = (("flow_height",), values, {"units": "1", "long_name": long_name})
     reference = coupled.same_count_reference or {}
     for key in ("mean_length", "mean_height", "mean_u_in", "mean_v_in", "mean_u_out", "mean_v_out"):
         value = reference.get(key, coupled.history[0][key])
@@ -631,10 +648,18 @@ def build_coupled_dataset(coupled) -> xr.Dataset:
         "coupling_iteration 1 runs in the clear-water flow with the same seed and numerics: "
         "its statistics are this run's clear-water reference for the correction ratios"
     )
+    fluid = {
+        "prandtl_wall": "PSI-cell mixed flow: mixing length kappa (y - y_r) sqrt(1 - y/h) from a wall at y_r + k_s/30",
+        "li_sawamoto": "volume-averaged mixed flow into the bed's top layer: Li & Sawamoto mixing length, hindered bed "
+        "drag (Maurin et al. 2015)",
+        "duran_andreotti_claudin": "volume-averaged mixed flow into the bed's top layer: Duran, Andreotti & Claudin "
+        "(2012) mixing length, hindered bed drag",
+    }[params.fluid_closure]
     ds.attrs["coupling"] = (
-        "PSI-cell mixed flow: mixing length kappa (y - y_r) sqrt(1 - y/h), each grain's drag spread over its "
+        f"{fluid}, each grain's drag spread over its "
         f"height; grain-count closure {params.coupling_closure}; every iteration a whole run (pilot and group stage) "
         "with the same seed"
     )
     ds.attrs["coupling_closure"] = params.coupling_closure
+    ds.attrs["fluid_closure"] = params.fluid_closure
     return metadata.apply_variable_metadata(ds)

@@ -105,6 +105,7 @@ mixed_flow:
   coupling_max_iterations: 4
   coupling_short_fraction: 1.0       # iterations before the flow settles at this fraction of the length
   coupling_closure: fixed_mpm           # the tiny study checks the pipeline, not the closure (tests/unit)
+  fluid_closure: prandtl_wall           # the paper (PSI cell, wall at y_r + k_s/30); li_sawamoto, duran_andreotti_claudin (docs/mixed_flow.md)
   coupling_balance_tolerance: 0.1   # the closure's balance met to 10 %
   pickup_coefficient: 0.03          # F0, Nakagawa & Tsujimoto (1980)
   pickup_threshold_factor: 0.7      # k, Nakagawa & Tsujimoto (1980)
