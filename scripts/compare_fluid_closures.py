@@ -9,8 +9,10 @@ and numerics sections, ``mixed_flow`` and its ``numerics`` overrides; grain coun
 Per (closure, options, bed, tau*): the coupled grain velocity u_p/u* and its ratio to Fernandez Luque &
 van Beek (1976), u_p = 11.5 (u* - 0.7 u*c); the coupled q* = q / sqrt(R g d^3) and its ratio to Wong &
 Parker (2006), q* = 3.97 (tau* - 0.0495)^1.5; U / U_clear 1 d and 2 d above the bed datum; R_L (the
-coupled over the clear-water mean saltation length); whether the coupling converged; and, for the
-grain-aware closures, the drag on the bed's grains and the largest error of tau_f + tau_p = rho u*^2 (1 - y/h).
+coupled over the clear-water mean saltation length); U over the closure's own flow over the same bed
+without moving grains (what the grains do, apart from what the bed's top layer does); whether the
+coupling converged; and, for the grain-aware closures, the drag on the bed's grains and the largest
+error of tau_f + tau_p = rho u*^2 (1 - y/h).
 """
 
 from __future__ import annotations
@@ -28,7 +30,9 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from saltation import RunParameters  # noqa: E402
+from saltation.analysis.solid_fraction import bed_top_layer_centres  # noqa: E402
 from saltation.coupling import run_coupled  # noqa: E402
+from saltation.flow.mixed_flow import solve_grain_aware_mixed_flow  # noqa: E402
 from saltation.flow.profile import clear_water_profile  # noqa: E402
 from saltation.parameters import FLUID_CLOSURES  # noqa: E402
 from saltation.physics.transport_rate import meyer_peter_muller  # noqa: E402
@@ -73,6 +77,25 @@ def one_run(config, bed, shields, seed, fluid_closure, options) -> dict:
         k: float(np.interp(k * d, coupled.flow.y, coupled.flow.velocity) / np.interp(k * d, clear.y, clear.velocity))
         for k in (1, 2)
     }
+    # the closure's own flow over the same bed without moving grains: what the bed's top layer does alone
+    grain_free = clear
+    if fluid_closure != "prandtl_wall":
+        edges = np.arange(2) * d
+        centres = bed_top_layer_centres(coupled.simulation.bed, params)
+        grain_free = solve_grain_aware_mixed_flow(
+            params, edges, np.zeros(1), edges, np.zeros(1), centres, fluid_closure
+        ).profile
+    own = {
+        k: float(
+            np.interp(k * d, coupled.flow.y, coupled.flow.velocity)
+            / np.interp(k * d, grain_free.y, grain_free.velocity)
+        )
+        for k in (1, 2)
+    }
+    bed_alone = {
+        k: float(np.interp(k * d, grain_free.y, grain_free.velocity) / np.interp(k * d, clear.y, clear.velocity))
+        for k in (1, 2)
+    }
     q_star = last["transport_rate_over_mpm"] * meyer_peter_muller(params.shields, params.critical_shields)
     u_p = last["particle_velocity_over_ustar"]
     flvb = fernandez_luque_van_beek(params.shields, params.critical_shields)
@@ -94,6 +117,10 @@ def one_run(config, bed, shields, seed, fluid_closure, options) -> dict:
         q_over_wong_parker=q_star / wong_parker(shields),
         velocity_ratio_1d=ratio[1],
         velocity_ratio_2d=ratio[2],
+        velocity_over_grain_free_1d=own[1],
+        velocity_over_grain_free_2d=own[2],
+        grain_free_over_clear_1d=bed_alone[1],
+        grain_free_over_clear_2d=bed_alone[2],
         ratio_length=last["mean_length"] / first["mean_length"],
         count_over_mpm=last["n_grains"] / coupled.mpm_grains,
         grain_shear_fraction=last["grain_shear_fraction"],
@@ -118,9 +145,9 @@ def main() -> None:
     config = yaml.safe_load(CONFIG.read_text())
     print(
         "| fluid closure | options | bed | tau* | conv. (it.) | u_p/u* (FLvB) | u_p/FLvB | q* (W&P) | q*/W&P "
-        "| U/U_clear 1 d, 2 d | R_L | N/N_MPM | grains, bed / rho u*^2 | stress error | s |"
+        "| U/U_clear 1 d, 2 d | U/U_grain-free 1 d, 2 d | R_L | N/N_MPM | grains, bed / rho u*^2 | stress error | s |"
     )
-    print("|---" * 15 + "|")
+    print("|---" * 16 + "|")
     rows = []
     for closure in args.closures:
         for options in args.options:
@@ -133,6 +160,7 @@ def main() -> None:
                         f"({r['iterations']}) | {r['particle_velocity_over_ustar']:.2f} ({r['flvb']:.2f}) | "
                         f"{r['up_over_flvb']:.2f} | {r['q_star']:.3f} ({r['wong_parker']:.3f}) | "
                         f"{r['q_over_wong_parker']:.2f} | {r['velocity_ratio_1d']:.2f}, {r['velocity_ratio_2d']:.2f} | "
+                        f"{r['velocity_over_grain_free_1d']:.2f}, {r['velocity_over_grain_free_2d']:.2f} | "
                         f"{r['ratio_length']:.2f} | {r['count_over_mpm']:.2f} | {r['grain_shear_fraction']:.2f}, "
                         f"{r['bed_grain_shear_fraction']:.2f} | {r['stress_balance_error']:.1e} | "
                         f"{r['wall_time']:.0f} |",

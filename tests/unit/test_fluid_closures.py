@@ -5,8 +5,10 @@ import math
 
 import numpy as np
 import pytest
+import xarray as xr
 from support import quick_params
 
+from saltation import run_simulation
 from saltation.analysis.solid_fraction import (
     bed_top_layer_centres,
     moving_grain_solid_fraction,
@@ -17,6 +19,7 @@ from saltation.beds import build_bed
 from saltation.coupling import drag_of
 from saltation.flow import fluid_closures as fc
 from saltation.flow.mixed_flow import solve_grain_aware_mixed_flow, solve_mixed_flow, solve_mixed_flow_of_run
+from saltation.output.netcdf import write_netcdf
 from saltation.parameters import ParameterError, RunParameters
 from saltation.simulation import simulate
 
@@ -239,3 +242,19 @@ def test_a_grain_aware_closure_solves_a_runs_mixed_flow_on_every_bed(bed_model):
     assert np.all(flow.fluid_shear[within_budget & (flow.faces > 0)] >= -1e-9 * scale)
     assert solution.solid_fraction_moving.max() > 0
     assert solution.solid_fraction_bed.max() > 0
+
+
+def test_a_coupled_run_file_records_its_fluid_closure_and_solid_fractions(tmp_path):
+    # arrange: two coupling iterations of a small run with the Li & Sawamoto closure
+    params = quick_params(shields=0.3, mixed_flow=True, coupling_max_iterations=2, fluid_closure="li_sawamoto")
+    path = tmp_path / "coupled.nc"
+    # act
+    write_netcdf(run_simulation(params), path)
+    # assert
+    with xr.open_dataset(path) as ds:
+        assert ds.attrs["fluid_closure"] == "li_sawamoto"
+        assert "Li & Sawamoto" in ds.attrs["coupling"]
+        for name in ("solid_fraction_moving", "solid_fraction_bed", "bed_grain_shear", "stress_balance_error"):
+            assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+        assert float(ds.stress_balance_error) < 0.01
+        assert float(ds.solid_fraction_bed.max()) > 0
