@@ -258,3 +258,25 @@ def test_a_coupled_run_file_records_its_fluid_closure_and_solid_fractions(tmp_pa
             assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
         assert float(ds.stress_balance_error) < 0.01
         assert float(ds.solid_fraction_bed.max()) > 0
+
+
+@pytest.mark.parametrize("closure", GRAIN_AWARE)
+def test_the_solution_does_not_depend_on_the_grid_or_the_depth_into_the_bed(closure, monkeypatch):
+    # arrange: a drag layer over the regular bed's top layer
+    params = RunParameters(shields=0.5, fluid_closure=closure)
+    drag = np.where((EDGES[:-1] >= 0.5 * D) & (EDGES[:-1] < 3 * D), 200.0, 0.0)
+    phi_moving = np.where(EDGES[:-1] < 2 * D, 0.05, 0.0)
+    heights = np.array([0.5, 1.0, 2.0]) * D
+
+    def velocity():
+        solution = solve_grain_aware_mixed_flow(params, EDGES, drag, EDGES, phi_moving, np.zeros(200), closure)
+        return np.interp(heights, solution.profile.y, solution.profile.velocity)
+
+    base = velocity()
+    # act: half the spacing everywhere and twice the depth into the bed
+    monkeypatch.setattr(fc, "FINE_SPACING_OVER_D", 0.5 * fc.FINE_SPACING_OVER_D)
+    monkeypatch.setattr(fc, "COARSE_SPACING_OVER_D", 0.5 * fc.COARSE_SPACING_OVER_D)
+    monkeypatch.setattr(fc, "DEPTH_INTO_BED_OVER_D", 2 * fc.DEPTH_INTO_BED_OVER_D)
+    refined = velocity()
+    # assert: U within 0.5 % at 0.5, 1 and 2 d (measured: 0.02-0.12 %)
+    assert refined == pytest.approx(base, rel=5e-3)
