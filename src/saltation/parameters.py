@@ -30,6 +30,8 @@ GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition", "pahtz
 # When the coupling iteration stops (coupling.py): on one iteration's change (the rule of the first
 # studies) or on the mean residual of the last full-length iterations, which knows their noise.
 COUPLING_STOPPING_RULES = ("last_change", "noise_aware")
+# How the mixed flow closes the fluid stress (flow/mixed_flow.py, flow/fluid_closures.py).
+FLUID_CLOSURES = ("prandtl_wall", "li_sawamoto", "duran_andreotti_claudin")
 # The readings of the irregular bed's garbled eqs. (1)-(3) (beds/irregular.py, docs/model.md §7, §17).
 IRREGULAR_BED_READINGS = (
     "absolute_redrawn",
@@ -738,6 +740,17 @@ class RunParameters:
         "or pahtz_duran (the moving grains' submerged weight per area (rho u*^2 - tau_c) / mu_b)",
         "mixed_flow",
         choices=GRAIN_COUNT_CLOSURES,
+    )
+    fluid_closure: str = param(
+        "prandtl_wall",
+        "",
+        "how the mixed flow closes the fluid stress: prandtl_wall (the paper's PSI-cell reading: a mixing length "
+        "kappa (y - y_r) sqrt(1 - y/h) from a no-slip wall at y_r + k_s/30 that ignores the grains), li_sawamoto "
+        "(the fluid reaches into the bed's top layer, l = kappa int (phi_max - phi)/phi_max dy, the resting grains' "
+        "hindered drag; Maurin et al. 2015) or duran_andreotti_claudin (the same balance with dl/dy = kappa [1 - "
+        "exp(-sqrt(U l / (7 nu)))]; Duran, Andreotti & Claudin 2012)",
+        "mixed_flow",
+        choices=FLUID_CLOSURES,
     )
     coupling_balance_tolerance: float = param(
         0.1,
