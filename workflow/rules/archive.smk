@@ -17,6 +17,7 @@ rule provenance:
     params:
         git=git_describe(),
         engine=ENGINE_HASH,
+        bed_coefficients=fitted_summary(),  # the fitted (e, f) the study used, with their flags (or None)
     log:
         f"{RESULTS}/logs/provenance.log",
     threads: 1

@@ -10,6 +10,9 @@ import sys
 # numba to one thread before anything imports numba.
 sys.path.insert(0, os.path.join(workflow.basedir, "workflow", "scripts"))
 import simulation_job  # noqa: E402
+import fitted_coefficients  # noqa: E402
+
+from snakemake.logging import logger
 
 from snakemake.exceptions import WorkflowError
 
@@ -322,6 +325,34 @@ def _config_error(err, sources, run):
     return WorkflowError(f"config key '{keys[0]}' (run {run}{others}): {err}")
 
 
+# --- the fitted bed coefficients (config key calibration_fits.coefficients) ---------------------
+# A study that names a coefficients file takes (e, f) of every bed the file holds from it, never from
+# numbers typed into its config: `snakemake calibration_fits` writes the file from the fits
+# (workflow/rules/calibration_fit.smk), and the runs follow its values through their parameters (a
+# re-fit that moves a bed's coefficients reruns that bed's runs and what aggregates them, nothing
+# else). A coefficient on its bound or not identified is flagged on every invocation; so is a file
+# whose fits' inputs (targets, settings, engine) are not today's (checked below the fits' functions).
+COEFFICIENTS_FILE = config.get("calibration_fits", {}).get("coefficients")
+FITTED = None
+if COEFFICIENTS_FILE:
+    if os.path.exists(COEFFICIENTS_FILE):
+        try:
+            FITTED = fitted_coefficients.read_coefficients(COEFFICIENTS_FILE)
+        except fitted_coefficients.CoefficientsError as err:
+            raise WorkflowError(f"config key 'calibration_fits.coefficients': {err}") from None
+        for _bed, _values in fitted_coefficients.bed_values(FITTED).items():
+            if _bed not in BED_MODELS:
+                raise WorkflowError(f"config key 'calibration_fits.coefficients': {COEFFICIENTS_FILE} holds a bed "
+                                    f"'{_bed}', not one of {', '.join(BED_MODELS)}")
+            config["bed_models"][_bed].update(_values)
+        for _entry in FITTED["beds"].values():
+            for _flag in _entry["flags"]:
+                logger.warning(f"fitted coefficients ({COEFFICIENTS_FILE}): {_flag}")
+    else:
+        logger.warning(f"config key 'calibration_fits.coefficients': {COEFFICIENTS_FILE} does not exist: the study "
+                       "uses the coefficients of its bed_models until `snakemake calibration_fits` writes it")
+
+
 _check_config()
 
 
@@ -519,6 +550,57 @@ def checked_fit_targets(name, key="targets"):
         where = f"{key_name}.parameters.{err.name}" if err.name in fit.get("parameters", {}) else key_name
         raise WorkflowError(f"config key '{where}' (fit {name}): {err}") from None
     return fit_target_files(name, key)
+
+
+def fit_inputs(name):
+    """What the coefficients of fit ``name`` depend on (fitted_coefficients.fit_inputs)."""
+    fit = FITS[name]
+    seeds = list(range(1, int(config["calibration_fits"]["seeds"]) + 1))
+    return fitted_coefficients.fit_inputs(name, fit["bed_model"], fit_parameters(name), seeds,
+                                          int(config["calibration_fits"]["grid"]), fit_target_files(name),
+                                          fit_target_files(name, "check"), ENGINE_HASH)
+
+
+def _check_fitted():
+    """bed -> why the coefficients file is not what today's fits would write (empty when current), each
+    reason printed: the study still runs, on the file's values."""
+    if not COEFFICIENTS_FILE:
+        return {}
+    beds = [fit["bed_model"] for fit in FITS.values()]
+    for bed in set(beds):
+        if beds.count(bed) > 1:
+            raise WorkflowError(f"config key 'calibration_fits.fits': {beds.count(bed)} fits of the {bed} bed; the "
+                                f"coefficients file {COEFFICIENTS_FILE} holds one fit per bed")
+    if FITTED is None:
+        return {}
+    stale = {}
+    for name, fit in FITS.items():
+        try:
+            reasons = fitted_coefficients.stale_reasons(FITTED["beds"].get(fit["bed_model"]), fit_inputs(name))
+        except fitted_coefficients.CoefficientsError as err:
+            reasons = [str(err)]
+        if reasons:
+            stale[fit["bed_model"]] = reasons
+    for bed in set(FITTED["beds"]) - set(beds):
+        stale[bed] = [f"no fit of config key calibration_fits.fits makes the {bed} bed's coefficients"]
+    for bed, reasons in stale.items():
+        logger.warning(f"fitted coefficients ({COEFFICIENTS_FILE}) are STALE for the {bed} bed: {'; '.join(reasons)}; "
+                       "the study uses them as they are, `snakemake calibration_fits` re-fits and rewrites the file")
+    return stale
+
+
+FITTED_STALE = _check_fitted()
+
+
+def fitted_summary():
+    """The provenance of the fitted coefficients a study uses: per bed (e, f), their flags, stale reasons."""
+    if FITTED is None:
+        return None
+    return canonical({"file": COEFFICIENTS_FILE,
+                      "beds": {bed: {"bed_restitution_tangential": entry["bed_restitution_tangential"]["value"],
+                                     "bed_restitution_normal": entry["bed_restitution_normal"]["value"],
+                                     "flags": entry["flags"], "stale": FITTED_STALE.get(bed, [])}
+                               for bed, entry in FITTED["beds"].items()}})
 
 
 # --- the global sensitivity analysis (workflow/rules/sensitivity.smk) ------------------------

@@ -282,6 +282,10 @@ properties:
     additionalProperties: false
     description: fits of (e, f) to targets, `snakemake -j2 calibration_fits` (not part of all)
     properties:
+      coefficients:
+        type: string
+        minLength: 1
+        description: the coefficients file the fits write (one fit per bed) and the study's bed_models take (e, f) from
       seeds:
         type: integer
         minimum: 1

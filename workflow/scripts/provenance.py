@@ -22,6 +22,8 @@ def provenance(git_describe, engine_source_hash):
 
 def main(snakemake):
     info = provenance(snakemake.params.git, snakemake.params.engine)
+    if snakemake.params.bed_coefficients is not None:  # a study reading fitted (e, f): which, and their flags
+        info["fitted_bed_coefficients"] = snakemake.params.bed_coefficients
     studylib.write_text(snakemake.output[0], json.dumps(info, indent=2, sort_keys=True) + "\n")
 
 

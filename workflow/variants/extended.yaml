@@ -30,27 +30,14 @@ sweep:
 mixed_flow:
   seeds: 3
 
-# (e, f) of each bed fitted with `snakemake -j2 calibration_fits --configfile workflow/variants/extended.yaml`
-# to the grain velocity of Fernandez Luque & van Beek at tau* = 0.06-0.1 (the fits' reports are in
-# results/extended/calibration_fits/; docs/beyond_the_paper.md quotes them). Fitted at commit e3abc53, with
-# 1 seed and a 4 x 4 grid: the grain velocity alone hardly identifies (e, f) (standard errors 0.08-0.9), and the
-# irregular bed's fit sits at the bounds of the allowed ranges. The Table-2 values were 0.75/0.75, 0.70/0.40,
-# 0.55/0.40.
-# NOT YET the fits below (two target kinds, physical bounds): these values are still the old grain-velocity-only
-# fit, typed in; reading them from results/extended/calibration_fits/*/fit.json through the workflow is open
-# (issue 18, item 5). docs/beyond_the_paper.md reports the new fits beside them.
-bed_models:
-  temporarily_set:
-    bed_restitution_tangential: 0.941
-    bed_restitution_normal: 0.129
-  regular:
-    bed_restitution_tangential: 0.354
-    bed_restitution_normal: 0.921
-  irregular:
-    bed_restitution_tangential: 0.990
-    bed_restitution_normal: 0.050
-
+# (e, f) of each bed: NOT typed here. They are read from the fits' output, the committed file named by
+# calibration_fits.coefficients below, which `snakemake -j2 calibration_fits --configfile
+# workflow/variants/extended.yaml` rewrites from the fits (docs/beyond_the_paper.md, "The fits with two
+# target kinds"). Every invocation of the variant prints a warning for a coefficient on its bound or not
+# identified, and for a file whose fits' inputs (targets, settings, engine) are not today's; the study
+# still runs, on the fitted value (the best point of the misfit inside the physical bounds).
 calibration_fits:
+  coefficients: workflow/variants/extended_coefficients.json   # written by the fits, read by the study's bed_models
   # every fit uses both kinds of target (grain velocity; hop height and hop velocity) at tau* <= 0.15 and is
   # checked out of sample at tau* 0.2-0.5; 2 seeds of common random numbers per candidate
   seeds: 2
