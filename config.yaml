@@ -150,6 +150,8 @@ calibration:                       # Figs. 7-8, docs/model.md §3
 calibration_fits:                  # `snakemake -j2 calibration_fits`: fits of (e, f) to targets (docs/beyond_the_paper.md)
   seeds: 1                         # seeds per candidate and Shields number (common random numbers)
   grid: 4                          # grid points per coefficient of the misfit surface
+  # coefficients: <file>           # (optional) the fits write (e, f) there, one fit per bed, and the study's bed_models
+  #                                # take them from it (workflow/variants/extended.yaml; docs/beyond_the_paper.md)
   fits:
     - name: synthetic-example      # the worked example: targets made by the engine at (e, f) = (0.65, 0.45)
       bed_model: regular
