@@ -84,7 +84,7 @@ def bed_entry(fit: dict, inputs: dict) -> dict:
     return entry
 
 
-def coefficients_document(fits: list[tuple[dict, dict]], written_by: str) -> dict:
+def coefficients_document(fits: list[tuple[dict, dict]], commit: str) -> dict:
     """The file's content from (fit.json, inputs) of every fit: one fit per bed."""
     beds = {}
     for fit, inputs in fits:
@@ -100,7 +100,7 @@ def coefficients_document(fits: list[tuple[dict, dict]], written_by: str) -> dic
         "writes this file; do not edit it by hand); per coefficient its value, standard error, 95 % half width, "
         "physical bounds, the bound it sits on and whether it is identified; the value used is the fit's "
         "(docs/beyond_the_paper.md)",
-        "written_by": written_by,
+        "commit": commit,
         "beds": {bed: beds[bed] for bed in sorted(beds)},
     }
 
@@ -155,11 +155,13 @@ def stale_reasons(entry: dict | None, inputs: dict) -> list[str]:
 
 
 def git_describe() -> str:
-    """The commit the fits ran at (not a param of the rule: a new commit must not rewrite the file)."""
+    """The commit checked out when the file was written (not a param of the rule: a new commit must not
+    rewrite the file). Without --dirty: Snakemake deletes the file before the job, which would always
+    mark the tree dirty; what the fit depended on is in each bed's inputs."""
     import subprocess
 
     try:
-        out = subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True, text=True, timeout=10)
+        out = subprocess.run(["git", "describe", "--always"], capture_output=True, text=True, timeout=10)
         return out.stdout.strip() or "not a git checkout"
     except (OSError, subprocess.SubprocessError):
         return "git unavailable"
