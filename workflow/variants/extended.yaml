@@ -29,6 +29,10 @@ sweep:
   seeds: 3
 mixed_flow:
   seeds: 3
+  # the coupled state with the grain-aware closure of Li & Sawamoto (1995) as YADE's HydroForceEngine uses
+  # it: the fluid reaches into the bed's top layer, whose grains drag on it with Richardson-Zaki hindrance;
+  # its constants from the literature (docs/mixed_flow.md, "Fluid closures compared")
+  fluid_closure: li_sawamoto
 
 # (e, f) of each bed: NOT typed here. They are read from the fits' output, the committed file named by
 # calibration_fits.coefficients below, which `snakemake -j2 calibration_fits --configfile
