@@ -9,7 +9,12 @@ from saltation.flow.profile import FlowProfile, clear_water_profile
 from saltation.parameters import RunParameters
 from saltation.physics.grain_velocity import grain_velocity_fernandez_luque_van_beek_1976
 from saltation.physics.log_law import log_law_velocity
-from saltation.physics.transport_rate import grains_per_unit_area, meyer_peter_muller, number_of_moving_grains
+from saltation.physics.transport_rate import (
+    grains_per_unit_area,
+    meyer_peter_muller,
+    number_of_moving_grains,
+    wong_parker_2006,
+)
 
 
 def test_friction_velocity_and_depth_follow_from_the_shields_number():
@@ -48,6 +53,12 @@ def test_meyer_peter_muller_and_the_number_of_grains():
     assert nu_b * (math.pi / 6) * 0.005**3 * 0.5 == pytest.approx(8 * 0.183**1.5 * math.sqrt(1.6 * 9.81 * 0.005**3))
     assert number_of_moving_grains(nu_b, 1.0, 0.005) == round(nu_b * 0.005)
     assert number_of_moving_grains(1e-6, 1.0, 0.005) == 1
+
+
+def test_wong_and_parker_s_transport_rate_is_3_97_of_the_excess_shields_number_to_the_1_5():
+    # q* = 3.97 (tau* - 0.0495)^1.5: at tau* = 0.0495 + 0.25 the excess to the 1.5 is 0.125; nothing below 0.0495
+    assert wong_parker_2006(0.2995) == pytest.approx(3.97 * 0.125)
+    np.testing.assert_allclose(wong_parker_2006([0.04, 0.0495, 1.0495]), [0.0, 0.0, 3.97])
 
 
 def test_fernandez_luque_and_van_beek_s_grain_velocity_is_11_5_of_the_excess_friction_velocity():

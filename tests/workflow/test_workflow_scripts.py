@@ -686,3 +686,164 @@ def test_the_momentum_figure_shows_every_term_over_rho_ustar2(tmp_path):
     np.testing.assert_allclose(terms["momentum_net_deposition"], 0.05)
     np.testing.assert_allclose(terms["fluid_bed_shear"], 0.6)
     assert Path(out.png).stat().st_size > 0 and Path(out.pdf).stat().st_size > 0
+
+
+# --- the validation dataset: the coupled grain velocity, transport rate and flow -----------------
+FLOW_HEIGHT_OVER_D = np.linspace(0.3, 20.0, 80)
+COUPLED_ITERATIONS = 3
+
+
+def synthetic_coupled_run(bed, shields, seed, scale=1.0):
+    """A coupled run Dataset with what the mixed-flow aggregation reads: a coupling history whose last
+    iteration's grain velocity and transport rate depend on bed, tau* and seed, and a mixed flow that is a
+    seed-dependent fraction of the clear-water log law."""
+    ib = BEDS.index(bed)
+    y = FLOW_HEIGHT_OVER_D * D
+    ustar = np.sqrt(shields * 1.65 * 9.81 * D)
+    clear = ustar / 0.4 * np.log(np.maximum(y / (0.28 * D), 1.0)) + 0.1 * ustar
+    fraction = scale * (0.3 + 0.02 * seed + 0.05 * ib + 0.4 * (1 - np.exp(-y / (3 * D))))
+    history = np.linspace(0.5, 1.0, COUPLED_ITERATIONS)  # the first iteration is the clear-water one
+    last = dict(
+        particle_velocity_over_ustar=scale * (2.0 + ib + 3 * shields + 0.1 * seed),
+        transport_rate_over_mpm=scale * (0.4 + 0.1 * ib + shields + 0.05 * seed),
+        grain_shear_fraction=0.5,
+        n_grains=20.0 + seed,
+        balance_ratio=1.0,
+        deposition_rate=2.0,
+        pickup_rate=2.0,
+    )
+    run = xr.Dataset(
+        {
+            "flow_velocity": ("flow_height", fraction * clear),
+            "clear_water_flow_velocity": ("flow_height", clear),
+            "coupling_change": ("coupling_iteration", np.linspace(0.3, 0.01, COUPLED_ITERATIONS)),
+            "fluid_bed_shear_fraction": ((), 0.5),
+            "coupling_converged": ((), 1),
+            "coupling_wall_time": ((), 3.0),
+            "min_fluid_shear": ((), 0.1),
+        },
+        coords=dict(
+            flow_height=y,
+            coupling_iteration=np.arange(1, COUPLED_ITERATIONS + 1),
+            stage=["pilot", "group"],
+            bed_model=bed,
+            shields=float(shields),
+            seed=int(seed),
+        ),
+        attrs=dict(
+            param_grain_diameter=D,
+            param_specific_gravity=2.65,
+            param_gravity=9.81,
+            param_fluid_density=1000.0,
+            engine_source_hash=ENGINE_HASH,
+            coupling_closure="fixed_mpm",
+            fluid_closure="prandtl_wall",
+        ),
+    )
+    for name, value in last.items():
+        run[f"coupling_{name}"] = ("coupling_iteration", value * history)
+    for key in ("mean_length", "mean_height", "mean_u_in", "mean_v_in", "mean_u_out", "mean_v_out"):
+        run[f"coupling_{key}"] = ("coupling_iteration", D * history)
+        run[f"same_count_clear_water_{key}"] = ((), D)
+    return run
+
+
+def validation_study(scale=1.0, seeds=(1, 2)):
+    """One study's validation inputs from synthetic coupled runs: (saltation statistics, grain velocity
+    transport, mixed-flow correction) as the aggregations make them, and the runs."""
+    import aggregate_grain_velocity_transport
+    import aggregate_mixed_flow_correction
+
+    layout = dict(bed_models=BEDS, shields=SHIELDS, seeds=list(seeds))
+    runs = [synthetic_coupled_run(b, t, s, scale) for b in BEDS for t in SHIELDS for s in seeds]
+    st = saltation_statistics_dataset()
+    for name, value in (("particle_velocity_over_ustar", 4.0 * scale), ("transport_rate_over_mpm", 0.9 * scale)):
+        st[name] = (("flow", "bed_model", "shields"), per_bed(value)[None])
+        st[name + "_se"] = (("flow", "bed_model", "shields"), per_bed(0.1)[None])
+    st["grain_shear_fraction"] = st["grain_shear_fraction"].expand_dims(flow=["clear_water"])
+    st["grain_shear_fraction_se"] = 0.0 * st["grain_shear_fraction"]
+    mx = aggregate_mixed_flow_correction.mixed_flow_correction(runs, st, layout)
+    gv = aggregate_grain_velocity_transport.grain_velocity_transport(st, mx, 0.047)
+    return (st, gv, mx), runs
+
+
+def over_seeds(runs, value):
+    """value(run) averaged over the seeds of each (bed, tau*) point: an array (bed, tau*, ...)."""
+    points = {}
+    for run in runs:
+        points.setdefault((str(run.bed_model.values), float(run.shields)), []).append(value(run))
+    return np.array([[np.mean(points[b, t], axis=0) for t in SHIELDS] for b in BEDS])
+
+
+def test_the_validation_dataset_holds_the_coupled_grain_velocity_transport_and_flow_of_the_run_files(tmp_path):
+    import aggregate_validation
+    import fig_validation
+
+    # arrange: this study with 2 seeds, a compared one with other numbers and 1 seed
+    this, runs = validation_study()
+    other, other_runs = validation_study(scale=1.2, seeds=(3,))
+    tau = np.array(SHIELDS)
+    # act
+    ds = aggregate_validation.validation_dataset({"paper": this, "extended": other}, 0.047)
+    # assert: every new variable has units and a long name
+    new = [
+        "particle_velocity_over_ustar_mixed",
+        "particle_velocity_over_fernandez_luque_van_beek",
+        "particle_velocity_over_fernandez_luque_van_beek_mixed",
+        "transport_rate_star",
+        "transport_rate_star_mixed",
+        "transport_rate_over_wong_parker",
+        "transport_rate_over_wong_parker_mixed",
+        "wong_parker",
+        "fernandez_luque_van_beek_max_shields",
+        "flow_velocity_ratio_1d",
+        "flow_velocity_ratio_2d",
+        "flow_velocity_ratio_3d",
+        "flow_velocity_mixed",
+        "flow_velocity_clear",
+        "flow_velocity_ratio",
+        "dem_rans_velocity_ratio_lower",
+        "dem_rans_velocity_ratio_upper",
+    ]
+    for name in new:
+        assert "units" in ds[name].attrs and ds[name].attrs.get("long_name"), name
+    # ... the coupled grain velocity and q* are the last coupling iteration's, averaged over seeds
+    flvb = 11.5 * (1 - 0.7 * np.sqrt(0.047 / tau))
+    mpm = 8 * (tau - 0.047) ** 1.5
+    wong_parker = 3.97 * (tau - 0.0495) ** 1.5
+    for model, model_runs in (("paper", runs), ("extended", other_runs)):
+        v = ds.sel(model=model)
+        up = over_seeds(model_runs, lambda r: float(r["coupling_particle_velocity_over_ustar"][-1]))
+        q = over_seeds(model_runs, lambda r: float(r["coupling_transport_rate_over_mpm"][-1])) * mpm
+        np.testing.assert_allclose(v["particle_velocity_over_ustar_mixed"].values, up)
+        np.testing.assert_allclose(v["particle_velocity_over_fernandez_luque_van_beek_mixed"].values, up / flvb)
+        np.testing.assert_allclose(v["transport_rate_star_mixed"].values, q)
+        np.testing.assert_allclose(v["transport_rate_over_wong_parker_mixed"].values, q / wong_parker)
+        # ... the flow over clear water at 1-3 d and as profiles at the smallest and largest tau*
+        for k in (1, 2, 3):
+            u = over_seeds(model_runs, lambda r, k=k: np.interp(k * D, r.flow_height, r.flow_velocity))
+            u_clear = over_seeds(
+                model_runs, lambda r, k=k: np.interp(k * D, r.flow_height, r.clear_water_flow_velocity)
+            )
+            np.testing.assert_allclose(v[f"flow_velocity_ratio_{k}d"].values, u / u_clear, rtol=1e-12)
+        heights = v["height_over_d"].values * D
+        u = over_seeds(model_runs, lambda r, heights=heights: np.interp(heights, r.flow_height, r.flow_velocity))
+        u_clear = over_seeds(
+            model_runs, lambda r, heights=heights: np.interp(heights, r.flow_height, r.clear_water_flow_velocity)
+        )
+        np.testing.assert_allclose(v["flow_velocity_ratio"].values, (u / u_clear)[:, [0, -1]], rtol=1e-9)
+    # ... the clear-water values beside them are the sweep's
+    np.testing.assert_allclose(ds["transport_rate_star"].sel(model="paper").values, 0.9 * per_bed(1.0) * mpm)
+    np.testing.assert_allclose(
+        ds["particle_velocity_over_fernandez_luque_van_beek"].sel(model="paper").values, per_bed(4.0) / flvb
+    )
+    assert list(ds["profile_shields"].values) == [min(SHIELDS), max(SHIELDS)]
+    assert (
+        float(ds["fernandez_luque_van_beek_max_shields"]) == aggregate_validation.FERNANDEZ_LUQUE_VAN_BEEK_MAX_SHIELDS
+    )
+    # ... and the figure draws it
+    path = tmp_path / "validation.nc"
+    studylib.write_dataset(ds, str(path))
+    out = SimpleNamespace(png=str(tmp_path / "f.png"), pdf=str(tmp_path / "f.pdf"))
+    fig_validation.main(SimpleNamespace(input=[str(path)], output=out, params=SimpleNamespace(figure={"dpi": 50})))
+    assert Path(out.png).stat().st_size > 0 and Path(out.pdf).stat().st_size > 0

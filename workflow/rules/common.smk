@@ -552,7 +552,7 @@ def compared_inputs(w):
     """The compared studies' datasets: made by their own `snakemake -j2`, never by this one."""
     paths = []
     for label, results in compared_studies().items():
-        for name in ("saltation_statistics", "grain_velocity_transport"):
+        for name in ("saltation_statistics", "grain_velocity_transport", "mixed_flow_correction"):
             path = f"{results}/datasets/{name}.nc"
             if not os.path.exists(path):
                 raise WorkflowError(

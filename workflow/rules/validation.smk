@@ -6,6 +6,7 @@ rule validation:
     input:
         statistics=DATASETS["saltation_statistics"],
         velocity=DATASETS["grain_velocity_transport"],
+        correction=DATASETS["mixed_flow_correction"],  # the coupled flow profiles, means over seeds of the run files
         compared=compared_inputs,
     output:
         DATASETS["validation"],

@@ -128,6 +128,11 @@ def validation_page(path):
         for t, v in zip(ds.shields.values, ds.fernandez_luque_van_beek.values, strict=True)
     )
     body += f"<h3>Fernandez Luque &amp; van Beek (1976), u_p / u*</h3><p>{reference}</p>"
+    if "wong_parker" in ds:  # validation datasets before the coupled transport rate have none
+        reference = " ".join(
+            f"τ* {_number(t)}: {_number(v)}" for t, v in zip(ds.shields.values, ds.wong_parker.values, strict=True)
+        )
+        body += f"<h3>Wong &amp; Parker (2006), q*</h3><p>{reference}</p>"
     return page("Validation tables", body)
 
 

@@ -202,6 +202,7 @@ NO_STANDARD_NAME = (
             "transport_rate*",
             "over_budget*",
             "shields",
+            "profile_shields",
             "friction_velocity",
             "grains_per_unit_area",
             "mpm_grains",
@@ -217,11 +218,14 @@ NO_STANDARD_NAME = (
         ("reading", "reading_*", "claim", "claim_*"),
     ),
     (
-        "published measurements the results are held against (grain velocity of Fernandez Luque & van Beek "
-        "1976) and the deviation from them: CF names no grain velocities",
+        "published measurements and simulations the results are held against (grain velocity of Fernandez Luque "
+        "& van Beek 1976, transport rate of Wong & Parker 2006, fluid velocity of the DEM-RANS simulations of "
+        "Maurin et al. 2015, 2016) and the deviation from them: CF names no grain velocities or bedload",
         (
             "fernandez_luque_van_beek*",
             "grain_velocity_deviation*",
+            "wong_parker*",
+            "dem_rans_*",
         ),
     ),
     (
@@ -305,6 +309,8 @@ COVERAGE_CONTENT_TYPES = (
             "grains_per_unit_area",
             "clear_water_flow_velocity",
             "fernandez_luque_van_beek*",
+            "wong_parker*",
+            "dem_rans_*",
         ),
     ),
 )
