@@ -11,8 +11,10 @@ count by that ratio (damped) until it is 1 within ``coupling_balance_tolerance``
   pick-up function gives for the fluid shear at the bed, and the moving grains deposit at the rate the
   model's trapping gives; the count is the one at which the two balance.
 * ``pahtz_duran`` (Pähtz & Durán 2018, "the granular-friction count"): the moving grains' submerged
-  weight per unit bed area is (rho u*^2 - tau_c) / mu_b, mu_b the granular friction at the base of the
-  transport layer. Needs nothing of the model's flow: the count follows from the total shear.
+  weight per unit bed area is (tau_b - tau_c) / mu_b, mu_b the granular friction at the base of the
+  transport layer and tau_b = rho g I_e (h - y_bed) the total shear at the mixed flow's bed, as the
+  Owen-Bagnold count takes it (a little less than rho u*^2: 6 % at tau* 0.06, 1 % at 0.5). Needs nothing
+  of the model's flow: the count follows from the total shear.
 """
 
 from __future__ import annotations
@@ -125,7 +127,8 @@ class CountSearch:
             return self.n
         too_few = ratio > 1.0
         if self.damp_overshoots and self.last_too_few is not None and too_few != self.last_too_few:
-            self.step = max(MIN_STEP, 0.5 * self.step)
+            # halved, down to MIN_STEP; a step the bracket already took below it is kept, never raised
+            self.step = max(min(self.step, MIN_STEP), 0.5 * self.step)
         self.last_too_few = too_few
         if settled and too_few:
             self.low = self.n if self.low is None else max(self.low, self.n)

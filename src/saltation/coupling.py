@@ -135,6 +135,10 @@ AVERAGED_MAX = 5
 # the last one) within SETTLE_NEAR u* of the fixed point
 SETTLE_STALL = 0.7
 SETTLE_NEAR = 0.5
+# noise_aware: no convergence on average when one iteration's residual scatters by more than
+# NOISE_LIMIT times the tolerance: residuals taking turns of +-0.12 u* average to nothing, but that is
+# a flow taking turns between two states (a rattling and a saltating one), not one state and its noise
+NOISE_LIMIT = 2.0
 
 
 class ResidualWindow:
@@ -222,6 +226,7 @@ def run_coupled(params, progress=None) -> CoupledResult:
             noise_aware
             and len(window) >= AVERAGED_MIN
             and window.mean_change() < params.coupling_tolerance
+            and window.noise() <= NOISE_LIMIT * params.coupling_tolerance
             and balanced
         ):
             converged = True
@@ -232,15 +237,15 @@ def run_coupled(params, progress=None) -> CoupledResult:
             )
             break
         nearly = record["change"] < SETTLED * params.coupling_tolerance
-        if noise_aware and not nearly:
-            # a short iteration's noise can exceed SETTLED times a small tolerance: full length once
-            # its change has stopped falling, near the fixed point
-            nearly = (
-                len(history) > 2
-                and record["change"] < SETTLE_NEAR
-                and record["change"] > SETTLE_STALL * history[-2]["change"]
-            )
-        if iteration > 1 and not settled and nearly and balanced:
+        stalled = (  # a short iteration's noise can exceed SETTLED times a small tolerance
+            noise_aware
+            and len(history) > 2
+            and record["change"] < SETTLE_NEAR
+            and record["change"] > SETTLE_STALL * history[-2]["change"]
+        )
+        # full length once nearly settled or (noise_aware) once the change has stopped falling near
+        # the fixed point; the count's bracket only ever from nearly settled flows
+        if iteration > 1 and not settled and (nearly or stalled) and balanced:
             settled = True  # the rest at full length: the statistics of the last iteration are the result's
         if len(history) > 2 and record["change"] > STALL * history[-2]["change"]:
             relaxation = max(MIN_RELAXATION, 0.5 * relaxation)  # no progress: the grains' response overshoots

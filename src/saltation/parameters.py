@@ -737,7 +737,8 @@ class RunParameters:
         "how the mixed flow sets the number of moving grains: fixed_mpm (the paper's reading: "
         "the clear-water Meyer-Peter & Mueller count), owen_bagnold (the fluid shear at the bed at its threshold), "
         "pickup_deposition (Nakagawa & Tsujimoto's pick-up rate from the fluid shear at the bed = the deposition rate) "
-        "or pahtz_duran (the moving grains' submerged weight per area (rho u*^2 - tau_c) / mu_b)",
+        "or pahtz_duran (the moving grains' submerged weight per area (tau_b - tau_c) / mu_b, "
+        "tau_b the total shear at the mixed flow's bed)",
         "mixed_flow",
         choices=GRAIN_COUNT_CLOSURES,
     )

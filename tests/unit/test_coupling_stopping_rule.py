@@ -1,4 +1,4 @@
-"""The coupling's noise-aware stopping rule (docs/mixed_flow.md, "When the coupling stops"): the mean
+"""The coupling's noise-aware stopping rule (docs/model.md §15, "The coupling iteration", 5a): the mean
 residual of the last full-length iterations tells a flow at its fixed point (residuals scattered about
 zero) from one still moving (residuals of one sign), and the count's step is damped at overshoots."""
 
@@ -9,7 +9,7 @@ import pytest
 from support import quick_params
 
 from saltation.closures import MIN_STEP, CountSearch
-from saltation.coupling import AVERAGED_MAX, ResidualWindow, run_coupled
+from saltation.coupling import AVERAGED_MAX, NOISE_LIMIT, ResidualWindow, run_coupled
 
 
 def test_residuals_scattered_about_zero_have_a_small_mean():
@@ -92,3 +92,27 @@ def test_the_noise_aware_rule_converges_a_small_coupled_run_and_records_why():
         assert last["mean_residual"] < params.coupling_tolerance
     else:
         assert last["change"] < params.coupling_tolerance
+
+
+def test_a_two_cycle_averages_to_nothing_but_is_too_noisy_to_count_as_converged():
+    # arrange: a flow taking turns between two states, its residual +-0.12 u* at every height
+    window = ResidualWindow()
+    tolerance = 0.05
+    # act
+    for k in range(4):
+        window.add(50, np.full(20, 0.12 * (-1) ** k), 1.0)
+    # assert: the mean alone would pass; the scatter of one iteration keeps the rule from it
+    assert window.mean_change() < tolerance
+    assert window.noise() > NOISE_LIMIT * tolerance
+
+
+def test_a_damped_step_below_the_floor_is_never_raised():
+    # arrange: a count search whose step the bracket already halved below MIN_STEP
+    search = CountSearch(100, 1.0, 1000)
+    search.damp_overshoots = True
+    search.step = MIN_STEP / 2
+    # act: overshoots
+    for ratio in (1.3, 0.8, 1.2):
+        search.update(ratio, settled=False)
+    # assert
+    assert search.step == MIN_STEP / 2

@@ -29,6 +29,7 @@ the converged solution to the Picard tolerance (``stress_balance_error``).
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -221,6 +222,16 @@ def solve_volume_averaged_flow(
         if change < PICARD_TOLERANCE:
             u = solved
             break
+    else:
+        # not silent: the stress balance of an unconverged profile is off, and the run file records
+        # both (stress_balance_error; the warning reaches the run's log)
+        warnings.warn(
+            f"the {closure if isinstance(closure, str) else 'fluid'} closure's Picard iteration stopped at "
+            f"{PICARD_MAX_ITERATIONS} iterations with the profile still changing by {change:.2e} u* "
+            f"(tolerance {PICARD_TOLERANCE:g} u*)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     # the stress of the converged solution and the drag above each face, as the scheme balances them
     gradient = np.diff(u) / gaps
     if fixed_length is None:

@@ -103,6 +103,7 @@ mixed_flow:
   coupling_relaxation: 0.5
   coupling_tolerance: 0.05
   coupling_max_iterations: 4
+  coupling_stopping_rule: noise_aware
   coupling_short_fraction: 1.0       # iterations before the flow settles at this fraction of the length
   coupling_closure: fixed_mpm           # the tiny study checks the pipeline, not the closure (tests/unit)
   fluid_closure: prandtl_wall           # the paper (PSI cell, wall at y_r + k_s/30); li_sawamoto, duran_andreotti_claudin (docs/mixed_flow.md)
