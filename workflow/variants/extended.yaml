@@ -24,12 +24,12 @@ numerics:
   dt: 1.2e-4                       # dt-converged with the options on (docs/performance.md)
 
 # The options cost about 2x the paper's model per run (turbulence and lift 0.59x the particle-steps per second, a
-# 20 % smaller step); with the adaptive step 7 seeds per point, as the paper's study, fit in 15 min on 2 cores
-# (docs/beyond_the_paper.md).
+# 20 % smaller step): 7 seeds per point, as the paper's study, took 1002 s from a clone on 2 cores (837abd7), over
+# the 15 min; 5 seeds keep the variant within them (docs/beyond_the_paper.md).
 sweep:
-  seeds: 7
+  seeds: 5
 mixed_flow:
-  seeds: 7
+  seeds: 5
   # the coupled state with the grain-aware closure of Li & Sawamoto (1995) as YADE's HydroForceEngine uses
   # it: the fluid reaches into the bed's top layer, whose grains drag on it with Richardson-Zaki hindrance;
   # its constants from the literature (docs/mixed_flow.md, "Fluid closures compared")
