@@ -138,7 +138,12 @@ def check_datacite(files: Mapping[str, bytes], scratch) -> list[str]:
         if entry.get("sha256") != hashlib.sha256(data).hexdigest():
             problems.append(f"{DATACITE}: the SHA-256 of {rel} there is not the file's")
         if rel.endswith(".nc"):
-            with netCDF4.Dataset(Path(scratch) / rel.replace("/", "_")) as nc:
+            try:
+                nc = netCDF4.Dataset(Path(scratch) / rel.replace("/", "_"))
+            except OSError as err:  # a damaged file: its checksum says so too, and verify goes on
+                problems.append(f"{DATACITE}: {rel} cannot be read as netCDF ({err}); its variables were not checked")
+                continue
+            with nc:
                 problems += [f"{DATACITE}: {rel}: {p}" for p in _listed_variables(entry, nc)]
     sizes = record.get("sizes", [])
     expected = [

@@ -311,6 +311,18 @@ def test_verify_names_a_flipped_byte(archive, tmp_path, capsys):
     assert "the SHA-256 of datasets/saltation_statistics.nc there is not the file's" in said
 
 
+def test_verify_reports_a_netcdf_file_damaged_in_its_header_and_goes_on(archive, tmp_path, capsys):
+    def damage(files):
+        data = bytearray(files["tiny-study/datasets/saltation_statistics.nc"])
+        data[1:4] = b"XXX"  # the HDF5 signature: no netCDF library opens it
+        files["tiny-study/datasets/saltation_statistics.nc"] = bytes(data)
+
+    code, said = verify(rewritten(archive, tmp_path / "damaged.tar.gz", damage), capsys)
+    assert code == 1
+    assert "datasets/saltation_statistics.nc: its SHA-256 differs from the one in SHA256SUMS" in said
+    assert "datasets/saltation_statistics.nc cannot be read as netCDF" in said
+
+
 def test_verify_names_a_missing_file(archive, tmp_path, capsys):
     def drop(files):
         del files["tiny-study/figures/fig05_normal_deviation.pdf"]
