@@ -78,9 +78,7 @@ def solve_mixed_flow(params, edges, drag_density) -> MixedFlowSolution:
     clear_stress = rho * g_slope * np.clip(h - y, 0.0, None)
     particle_stress = drag_above(y, edges, drag_density)
     fluid_stress = clear_stress - particle_stress
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ratio = np.where(clear_stress > 0, np.sqrt(np.clip(fluid_stress, 0.0, None) / clear_stress), 1.0)
-    ratio = np.where(y >= h, 1.0, ratio)
+    ratio = fluid_share_of_stress(y, fluid_stress, clear_stress, h)
 
     z = y - y_r
     velocity = np.zeros_like(y)
@@ -92,11 +90,29 @@ def solve_mixed_flow(params, edges, drag_density) -> MixedFlowSolution:
     increments = 0.5 * (ratio[first:-1] + ratio[first + 1 :]) * np.diff(log_z)
     velocity[first + 1 :] = velocity[first] + ustar / params.von_karman * np.cumsum(increments)
 
-    bed = y_r + z0
+    return MixedFlowSolution(**_common_solution(params, y, velocity, ratio, fluid_stress, edges, drag_density))
+
+
+def fluid_share_of_stress(y, fluid_stress, clear_stress, h):
+    """r(y) = sqrt(max(tau_f, 0) / tau_0): the fluid friction velocity over u* at each height (1 at
+    and above the surface), which scales the turbulence option's intensities."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(clear_stress > 0, np.sqrt(np.clip(fluid_stress, 0.0, None) / clear_stress), 1.0)
+    return np.where(y >= h, 1.0, ratio)
+
+
+def _common_solution(params, y, velocity, ratio, fluid_stress, edges, drag_density) -> dict:
+    """The fields every closure's solution shares, the shears at the paper's bed height y_r + k_s/30
+    included (the grain-count closures balance there whatever the fluid closure)."""
+    rho = params.fluid_density
+    g_slope = params.gravity * params.energy_slope
+    bed = params.theoretical_bed + params.roughness_height / 30.0
     particle_at_bed = float(drag_above(np.array([bed]), edges, drag_density)[0])
-    total_at_bed = rho * g_slope * (h - bed)
-    return MixedFlowSolution(
-        profile=FlowProfile(y=y, velocity=velocity, name="mixed_flow", fluid_friction_velocity=ustar * ratio),
+    total_at_bed = rho * g_slope * (params.flow_depth - bed)
+    return dict(
+        profile=FlowProfile(
+            y=y, velocity=velocity, name="mixed_flow", fluid_friction_velocity=params.friction_velocity * ratio
+        ),
         fluid_shear=fluid_stress,
         particle_drag=_bins_on_grid(y, edges, drag_density),
         bed_height=float(bed),
@@ -174,22 +190,11 @@ def solve_grain_aware_mixed_flow(
     velocity = np.interp(y, flow.y, flow.velocity)
     fluid_stress = np.interp(y, np.concatenate([flow.faces, [h]]), np.concatenate([flow.fluid_shear, [0.0]]))
     clear_stress = rho * g_slope * np.clip(h - y, 0.0, None)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ratio = np.where(clear_stress > 0, np.sqrt(np.clip(fluid_stress, 0.0, None) / clear_stress), 1.0)
-    ratio = np.where(y >= h, 1.0, ratio)
+    ratio = fluid_share_of_stress(y, fluid_stress, clear_stress, h)
     # the bed height of the grain-count closures stays the paper's, y_r + k_s/30: the shear the fluid
     # delivers to the bed there is its stress plus the drag on the bed grains above it
-    bed = params.theoretical_bed + params.roughness_height / 30.0
-    particle_at_bed = float(drag_above(np.array([bed]), edges, drag_density)[0])
-    total_at_bed = rho * g_slope * (h - bed)
     return MixedFlowSolution(
-        profile=FlowProfile(y=y, velocity=velocity, name="mixed_flow", fluid_friction_velocity=ustar * ratio),
-        fluid_shear=fluid_stress,
-        particle_drag=_bins_on_grid(y, edges, drag_density),
-        bed_height=float(bed),
-        fluid_shear_at_bed=float(total_at_bed - particle_at_bed),
-        particle_shear_at_bed=particle_at_bed,
-        total_shear_at_bed=float(total_at_bed),
+        **_common_solution(params, y, velocity, ratio, fluid_stress, edges, drag_density),
         fluid_closure=closure,
         bed_grain_shear=float(flow.bed_drag_above[0]),
         stress_balance_error=fc.stress_balance_error(flow, rho, g_slope, h, ustar, above=dense_top),
