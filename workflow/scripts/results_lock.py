@@ -15,6 +15,7 @@ import fcntl
 import json
 import os
 import socket
+import tempfile
 import time
 from pathlib import Path
 
@@ -24,6 +25,33 @@ _held = {}  # results directory -> the open file that holds its lock, for the li
 
 class ResultsLockedError(RuntimeError):
     """The results directory is in use by another study."""
+
+
+class ResultsNotWritableError(RuntimeError):
+    """The results directory (or the folder it would be made in) refuses new files."""
+
+
+def check_writable(results) -> None:
+    """Refuse, before the study plans a job, a results directory that cannot take a new file (a
+    read-only folder or mount; root ignores permission bits, so only a real write tells). The probe is
+    made in the directory, or in its nearest existing parent when it is still to be made, and removed."""
+    results = Path(results)
+    where = results
+    while not where.exists() and where != where.parent:
+        where = where.parent
+    try:
+        with tempfile.NamedTemporaryFile(dir=where, prefix=".write-probe-"):
+            pass
+    except OSError as err:
+        what = (
+            f"results directory '{results}'"
+            if where == results
+            else f"'{where}', where results directory '{results}' would be made,"
+        )
+        raise ResultsNotWritableError(
+            f"{what} cannot be written ({err.strerror}): nothing was run. Make it writable, or set "
+            "results_dir in the config to a folder that is."
+        ) from None
 
 
 def lock_path(results) -> Path:

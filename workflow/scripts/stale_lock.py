@@ -38,7 +38,9 @@ def record_owner(lock_owner: Path = LOCK_OWNER) -> None:
 def remove_stale_lock(results: str, lock_dir: Path = LOCK_DIR, lock_owner: Path = LOCK_OWNER) -> bool:
     """Remove the lock of a dead Snakemake process of this host; returns whether it did. (The
     temporary files its jobs left are removed by remove_leftovers when the next study starts.)"""
-    if not (lock_dir.exists() and lock_owner.exists()):
+    # Snakemake leaves its locks folder behind, empty, after every clean exit: only lock files in it
+    # mean a study holds (or held, when killed) the lock.
+    if not (lock_dir.is_dir() and any(lock_dir.iterdir()) and lock_owner.exists()):
         return False
     try:
         owner = json.loads(lock_owner.read_text())
