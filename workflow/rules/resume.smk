@@ -11,14 +11,23 @@
 # study on the same results, from this folder or another one, is refused before its first job), and
 # then removes the temporary files that jobs of an earlier, killed study left (no study can be
 # writing them while this one holds the lock).
-import results_lock  # workflow/scripts/ (on the path from common.smk)
+#
+# Snakemake's SIGTERM handler can deadlock the study when the signal arrives while the scheduler holds
+# its lock (graceful_stop.py explains how); it is run in a thread of its own, so every SIGTERM stops.
+import graceful_stop  # workflow/scripts/ (on the path from common.smk)
+import results_lock
 import stale_lock
 
 if workflow.is_main_process:
+    try:
+        results_lock.check_writable(RESULTS)  # before the plan: a read-only results folder runs nothing
+    except results_lock.ResultsNotWritableError as err:
+        raise WorkflowError(str(err)) from None
     stale_lock.remove_stale_lock(RESULTS)
 
 
 onstart:
+    graceful_stop.defer_sigterm_handler()
     results_lock.acquire(RESULTS)
     stale_lock.remove_leftovers(RESULTS)
     stale_lock.record_owner()

@@ -1,0 +1,104 @@
+"""Stop the tiny study with SIGTERM many times, at different moments, and count the stops that hang.
+
+Each stop starts the study (`snakemake -j2 --configfile tiny.yaml`) in one scratch folder, waits a
+random time (parsing, planning, the ILP solve, runs, aggregation: wherever that lands), sends SIGTERM to
+its process group as a cluster's pre-emption does, and times how long the study takes to exit. A stop
+that has not ended after --hang seconds is counted as a hang and killed. The next stop resumes the same
+folder (a study that finished before its signal is started again from nothing), so the stops fall on
+every phase of the study. docs/study.md ("Faults") quotes its figures.
+
+    .venv/bin/python scripts/sigterm_stops.py --stops 25 --seed 1
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+TINY = REPO / "tests" / "workflow" / "config" / "tiny.yaml"
+
+
+def fresh_study(folder: Path) -> None:
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.mkdir(parents=True)
+    for name in ("Snakefile", "config.yaml"):
+        shutil.copy(REPO / name, folder)
+    for name in ("workflow", "profiles"):
+        shutil.copytree(REPO / name, folder / name, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy(TINY, folder / "tiny.yaml")
+
+
+def run_files(folder: Path) -> int:
+    return len(list((folder / "results" / "runs").glob("**/*.nc")))
+
+
+def one_stop(folder: Path, delay: float, hang: float) -> tuple[str, float, int]:
+    """(outcome, seconds from SIGTERM to exit, run files at the signal); outcome is 'stopped',
+    'finished' (done before the signal) or 'HUNG'."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "-j2", "--configfile", "tiny.yaml"],
+        cwd=folder,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    try:
+        proc.wait(timeout=delay)
+        return "finished", 0.0, run_files(folder)
+    except subprocess.TimeoutExpired:
+        pass
+    files = run_files(folder)
+    signalled = time.monotonic()
+    os.killpg(proc.pid, signal.SIGTERM)
+    try:
+        proc.wait(timeout=hang)
+        return "stopped", time.monotonic() - signalled, files
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        return "HUNG", time.monotonic() - signalled, files
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--stops", type=int, default=20, help="how many SIGTERM stops (default 20)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the random moments (default 1)")
+    parser.add_argument("--earliest", type=float, default=0.5, help="earliest signal after a start, s (0.5)")
+    parser.add_argument("--latest", type=float, default=12.0, help="latest signal after a start, s (12)")
+    parser.add_argument("--hang", type=float, default=60.0, help="seconds after which a stop is a hang (60)")
+    args = parser.parse_args(argv)
+    rng = random.Random(args.seed)
+    with tempfile.TemporaryDirectory(prefix="sigterm-stops-") as scratch:
+        folder = Path(scratch) / "study"
+        fresh_study(folder)
+        stops, hung, times = 0, 0, []
+        print("stop  signal after (s)  run files  outcome  exit after SIGTERM (s)")
+        while stops < args.stops:
+            delay = rng.uniform(args.earliest, args.latest)
+            outcome, seconds, files = one_stop(folder, delay, args.hang)
+            if outcome == "finished":
+                fresh_study(folder)  # nothing left to stop: start the study again from nothing
+                continue
+            stops += 1
+            hung += outcome == "HUNG"
+            times.append(seconds)
+            print(f"{stops:4d}  {delay:16.1f}  {files:9d}  {outcome:7s}  {seconds:22.1f}", flush=True)
+    times.sort()
+    print(
+        f"{stops} stops, {hung} hung (> {args.hang:g} s); exit after SIGTERM: median {times[len(times) // 2]:.1f} s, "
+        f"longest {times[-1]:.1f} s"
+    )
+    return 1 if hung else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
