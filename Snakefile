@@ -1,6 +1,10 @@
 # The study of Gotoh, Watanabe, Tsujimoto & Nakagawa: simulations over bed model x Shields
 # number x seed, datasets, Figures 4-13, the claims report and an archive (docs/study.md).
 # Everything lives in workflow/; this file only wires it up.
+import os
+import sys
+
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
 min_version("8.0")
@@ -9,8 +13,15 @@ min_version("8.0")
 configfile: "config.yaml"
 
 
-# Fail before any job runs, naming the offending key (see common.smk for the engine-level check).
-validate(config, "workflow/schemas/config.schema.yaml")
+# Fail before any job runs, naming the offending key in one line (config_check.py; see common.smk for
+# the engine-level check).
+sys.path.insert(0, os.path.join(workflow.basedir, "workflow", "scripts"))
+import config_check  # noqa: E402
+
+try:
+    validate(config, "workflow/schemas/config.schema.yaml")
+except WorkflowError as err:
+    raise config_check.short_error(err) from None
 
 
 report: "workflow/report/workflow.rst"

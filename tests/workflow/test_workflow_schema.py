@@ -53,14 +53,33 @@ def test_the_default_config_is_valid(workdir):
 
 
 def test_misspelled_top_level_key(workdir):
-    assert_rejected(run_with(workdir, lambda c: c.update(sweeps=c["sweep"])), workdir, "'sweeps' was unexpected")
+    assert_rejected(
+        run_with(workdir, lambda c: c.update(sweeps=c["sweep"])),
+        workdir,
+        "config key 'sweeps' is not a key of the top level; did you mean 'sweep'?",
+    )
 
 
 def test_misspelled_nested_key(workdir):
     def change(c):
         c["numerics"]["group_target_saltation"] = c["numerics"].pop("group_target_saltations")
 
-    assert_rejected(run_with(workdir, change), workdir, "'group_target_saltation' was unexpected", "['numerics']")
+    assert_rejected(
+        run_with(workdir, change),
+        workdir,
+        "config key 'numerics.group_target_saltation' is not a key of section 'numerics'; "
+        "did you mean 'group_target_saltations'?",
+    )
+
+
+def test_a_misspelled_key_is_said_in_a_few_lines_not_a_schema_dump(workdir):
+    def change(c):
+        c["physics"]["grain_diamter"] = c["physics"].pop("grain_diameter")
+
+    proc = run_with(workdir, change)
+    text = proc.stdout + proc.stderr
+    assert_rejected(proc, workdir, "config key 'physics.grain_diamter'", "did you mean 'grain_diameter'?")
+    assert "Failed validating" not in text and len(text.splitlines()) < 10, text
 
 
 def test_missing_key(workdir):
@@ -68,7 +87,7 @@ def test_missing_key(workdir):
         run_with(workdir, lambda c: c["bed_models"]["regular"].pop("bed_restitution_normal")),
         workdir,
         "'bed_restitution_normal' is a required property",
-        "['regular']",
+        "config key 'bed_models.regular'",
     )
 
 
@@ -77,7 +96,7 @@ def test_wrong_type(workdir):
         run_with(workdir, lambda c: c["sweep"].update(seeds="three")),
         workdir,
         "'three' is not of type 'integer'",
-        "['sweep']['seeds']",
+        "config key 'sweep.seeds'",
     )
 
 
@@ -86,7 +105,7 @@ def test_out_of_range(workdir):
         run_with(workdir, lambda c: c["bed_models"]["irregular"].update(bed_restitution_tangential=1.2)),
         workdir,
         "greater than the maximum",
-        "['irregular']['bed_restitution_tangential']",
+        "config key 'bed_models.irregular.bed_restitution_tangential'",
     )
 
 
@@ -123,7 +142,7 @@ def test_bad_mixed_flow_value(workdir):
     assert_rejected(
         run_with(workdir, lambda c: c["mixed_flow"].update(coupling_relaxation=0)),
         workdir,
-        "['mixed_flow']['coupling_relaxation']",
+        "config key 'mixed_flow.coupling_relaxation'",
     )
 
 
@@ -131,14 +150,18 @@ def test_misspelled_metadata_key(workdir):
     def change(c):
         c["metadata"]["creater_name"] = c["metadata"].pop("creator_name")
 
-    assert_rejected(run_with(workdir, change), workdir, "'creater_name' was unexpected", "['metadata']")
+    assert_rejected(
+        run_with(workdir, change),
+        workdir,
+        "config key 'metadata.creater_name' is not a key of section 'metadata'; did you mean 'creator_name'?",
+    )
 
 
 def test_metadata_party_type_is_one_of_acdd_s(workdir):
     assert_rejected(
         run_with(workdir, lambda c: c["metadata"].update(creator_type="robot")),
         workdir,
-        "['metadata']['creator_type']",
+        "config key 'metadata.creator_type'",
     )
 
 
