@@ -49,7 +49,8 @@ def study(tiny_study):
 
 
 def planned_jobs(workdir: Path, *args: str, env: dict | None = None) -> dict[str, list[str]]:
-    """rule -> outputs of the jobs a dry run would execute."""
+    """rule -> outputs of the jobs a dry run would execute, sorted: Snakemake's plan order varies between
+    runs of the same plan, so only the set of jobs of each rule is compared."""
     proc = snakemake(workdir, "-n", *args, env=env)
     text = proc.stdout + proc.stderr
     jobs: dict[str, list[str]] = {}
@@ -59,7 +60,7 @@ def planned_jobs(workdir: Path, *args: str, env: dict | None = None) -> dict[str
             continue
         out = re.search(r"^\s+output: (.*)$", block, re.M)
         jobs.setdefault(m.group(1), []).append(out.group(1) if out else "")
-    return jobs
+    return {rule: sorted(outputs) for rule, outputs in jobs.items()}
 
 
 def variant(workdir: Path, name: str, change) -> str:
