@@ -27,14 +27,14 @@ REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "workflow" / "config" / "tiny.yaml"
 
 
-def fresh_study(folder: Path) -> None:
+def fresh_study(folder: Path, checkout: Path = REPO) -> None:
     shutil.rmtree(folder, ignore_errors=True)
     folder.mkdir(parents=True)
     for name in ("Snakefile", "config.yaml"):
-        shutil.copy(REPO / name, folder)
+        shutil.copy(checkout / name, folder)
     for name in ("workflow", "profiles"):
-        shutil.copytree(REPO / name, folder / name, ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copy(TINY, folder / "tiny.yaml")
+        shutil.copytree(checkout / name, folder / name, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy(checkout / TINY.relative_to(REPO), folder / "tiny.yaml")
 
 
 def run_files(folder: Path) -> int:
@@ -75,18 +75,25 @@ def main(argv=None) -> int:
     parser.add_argument("--earliest", type=float, default=0.5, help="earliest signal after a start, s (0.5)")
     parser.add_argument("--latest", type=float, default=12.0, help="latest signal after a start, s (12)")
     parser.add_argument("--hang", type=float, default=60.0, help="seconds after which a stop is a hang (60)")
+    parser.add_argument(
+        "--checkout",
+        type=Path,
+        default=REPO,
+        help="the checkout whose workflow is stopped (default: this one; another commit's worktree, with its "
+        "src/ first on PYTHONPATH, for a comparison)",
+    )
     args = parser.parse_args(argv)
     rng = random.Random(args.seed)
     with tempfile.TemporaryDirectory(prefix="sigterm-stops-") as scratch:
         folder = Path(scratch) / "study"
-        fresh_study(folder)
+        fresh_study(folder, args.checkout)
         stops, hung, times = 0, 0, []
         print("stop  signal after (s)  run files  outcome  exit after SIGTERM (s)")
         while stops < args.stops:
             delay = rng.uniform(args.earliest, args.latest)
             outcome, seconds, files = one_stop(folder, delay, args.hang)
             if outcome == "finished":
-                fresh_study(folder)  # nothing left to stop: start the study again from nothing
+                fresh_study(folder, args.checkout)  # nothing left to stop: start the study again from nothing
                 continue
             stops += 1
             hung += outcome == "HUNG"
