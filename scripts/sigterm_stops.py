@@ -1,8 +1,10 @@
 """Stop the tiny study with SIGTERM many times, at different moments, and count the stops that hang.
 
-Each stop starts the study (`snakemake -j2 --configfile tiny.yaml`) in one scratch folder, waits a
-random time (parsing, planning, the ILP solve, runs, aggregation: wherever that lands), sends SIGTERM to
-its process group as a cluster's pre-emption does, and times how long the study takes to exit. A stop
+Each stop starts the study (`snakemake -j2 --configfile tiny.yaml`) in one scratch folder, waits for
+its moment — every other stop a random time after the start (parsing, planning, compiling), the others
+until a random number (1 to 10) of new run files exist (the runs, each followed by an ILP solve of the
+next jobs) — sends SIGTERM to its process group as a cluster's pre-emption does, and times how long
+the study takes to exit. A stop
 that has not ended after --hang seconds is counted as a hang and killed. The next stop resumes the same
 folder (a study that finished before its signal is started again from nothing), so the stops fall on
 every phase of the study. docs/study.md ("Faults") quotes its figures.
@@ -41,9 +43,12 @@ def run_files(folder: Path) -> int:
     return len(list((folder / "results" / "runs").glob("**/*.nc")))
 
 
-def one_stop(folder: Path, delay: float, hang: float) -> tuple[str, float, int]:
-    """(outcome, seconds from SIGTERM to exit, run files at the signal); outcome is 'stopped',
-    'finished' (done before the signal) or 'HUNG'."""
+def one_stop(folder: Path, delay: float | None, new_runs: int | None, hang: float) -> tuple[str, float, int]:
+    """(outcome, seconds from SIGTERM to exit, run files at the signal) of a stop ``delay`` seconds after
+    the start or once ``new_runs`` more run files exist; outcome is 'stopped', 'finished' (done before
+    the signal) or 'HUNG'."""
+    wanted = run_files(folder) + (new_runs or 0)
+    started = time.monotonic()
     proc = subprocess.Popen(
         [sys.executable, "-m", "snakemake", "-j2", "--configfile", "tiny.yaml"],
         cwd=folder,
@@ -51,11 +56,14 @@ def one_stop(folder: Path, delay: float, hang: float) -> tuple[str, float, int]:
         stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
-    try:
-        proc.wait(timeout=delay)
-        return "finished", 0.0, run_files(folder)
-    except subprocess.TimeoutExpired:
-        pass
+    while proc.poll() is None:
+        if delay is not None and time.monotonic() - started >= delay:
+            break
+        if new_runs is not None and run_files(folder) >= wanted:
+            break
+        time.sleep(0.05)
+    else:
+        return "finished", time.monotonic() - started, run_files(folder)
     files = run_files(folder)
     signalled = time.monotonic()
     os.killpg(proc.pid, signal.SIGTERM)
@@ -88,17 +96,22 @@ def main(argv=None) -> int:
         folder = Path(scratch) / "study"
         fresh_study(folder, args.checkout)
         stops, hung, times = 0, 0, []
-        print("stop  signal after (s)  run files  outcome  exit after SIGTERM (s)")
+        print("stop  signalled                 run files  outcome  exit after SIGTERM (s)")
         while stops < args.stops:
-            delay = rng.uniform(args.earliest, args.latest)
-            outcome, seconds, files = one_stop(folder, delay, args.hang)
+            if stops % 2 == 0:
+                delay, new_runs = rng.uniform(args.earliest, args.latest), None
+                moment = f"{delay:.1f} s after the start"
+            else:
+                delay, new_runs = None, rng.randint(1, 10)
+                moment = f"after {new_runs} new run files"
+            outcome, seconds, files = one_stop(folder, delay, new_runs, args.hang)
             if outcome == "finished":
                 fresh_study(folder, args.checkout)  # nothing left to stop: start the study again from nothing
                 continue
             stops += 1
             hung += outcome == "HUNG"
             times.append(seconds)
-            print(f"{stops:4d}  {delay:16.1f}  {files:9d}  {outcome:7s}  {seconds:22.1f}", flush=True)
+            print(f"{stops:4d}  {moment:24s}  {files:9d}  {outcome:7s}  {seconds:22.1f}", flush=True)
     times.sort()
     print(
         f"{stops} stops, {hung} hung (> {args.hang:g} s); exit after SIGTERM: median {times[len(times) // 2]:.1f} s, "
