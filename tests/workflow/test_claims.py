@@ -363,3 +363,36 @@ def test_a_rank_correlation_over_two_shields_numbers_is_printed_as_not_evaluable
     assert flagged_text({"flagged_unconverged": np.array([0, 2])}, np.array([0.08, 0.15])) == (
         "; flagged runs (last iteration): unconverged: 2 at 0.15"
     )
+
+
+def test_claim_7_s_unchanged_checks_carry_only_the_ranges_they_are_judged_on():
+    # the 2 mm flume of issue 31: two Shields numbers, the temporarily-set bed changes (FAIL)
+    shields = [0.08, 0.15]
+    peak = [[1.0, 2.0], [3.0, 2.0], [3.0, 2.0]]
+    mode = [[0.3, 0.5], [0.1, 0.2], [0.1, 0.2]]
+
+    claim = velocity_pdf_claim(pdfs(shields, peak, mode), THR)
+
+    unchanged = [c for c in claim["checks"] if c["check"].startswith("temporarily set")]
+    assert [c["status"] for c in unchanged] == ["fail", "fail"]
+    for c in unchanged:
+        assert sorted(c["numbers"]) == [
+            "irregular_relative_range_mode",
+            "irregular_relative_range_peak",
+            "relative_range_mode",
+            "relative_range_peak",
+        ]
+
+
+def test_claims_md_prints_no_nan_under_a_check_that_could_not_be_evaluated():
+    from claims.report import shown_numbers
+
+    shields = [0.08, 0.15]
+    peak = [[1.0, 2.0], [3.0, 2.0], [3.0, 2.0]]
+    mode = [[0.3, 0.5], [0.1, 0.2], [0.1, 0.2]]
+    trend = velocity_pdf_claim(pdfs(shields, peak, mode), THR)["checks"][0]
+
+    shown = shown_numbers(trend)
+
+    assert trend["status"] == "not evaluable" and trend["numbers"]["rho_peak"] is None
+    assert sorted(shown) == ["mode_m_per_s", "peak_density"]  # the rhos over two points are NaN: not printed

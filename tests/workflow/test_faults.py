@@ -99,10 +99,12 @@ def test_corrupted_run_files_are_refused_by_name_and_nothing_downstream_is_built
         rel = path.relative_to(study).as_posix()
         assert f"{rel}: " in said and fault in said, (rel, fault)
         assert f"regenerate it with: rm {rel} && snakemake -j2" in said
-    # the two aggregations of the sweep refused (Snakemake removes a job's old output before it runs
-    # the job); nothing else was rebuilt, so no figure or dataset comes from a bad file
+    # the readers of the sweep's runs refuse (the two aggregations, the run warnings; Snakemake removes
+    # a job's old output before it runs the job, and stops starting jobs after the first refusal, so a
+    # reader's old output is either gone or untouched); nothing else was rebuilt, so no figure or
+    # dataset comes from a bad file
     refusing = {study / "results/datasets" / f for f in ("saltation_statistics.nc", "contact_velocity_pdfs.nc")}
-    assert not any(p.exists() for p in refusing)
+    assert all(not p.exists() or p.read_bytes() == before[p] for p in refusing)
     assert {p: p.read_bytes() for p in downstream if p not in refusing} == {
         p: data for p, data in before.items() if p not in refusing
     }, "a dataset or figure was rebuilt from a bad run"

@@ -259,6 +259,8 @@ def test_archive(study, tmp_path):
         "claims.json",
         "provenance.json",
         "config.resolved.yaml",
+        "run_warnings.json",
+        "run_warnings.md",
         "datasets/saltation_statistics.nc",
         "datasets/bed_elevation.nc",
     ):
@@ -470,6 +472,7 @@ def test_coupling_keys_rerun_only_the_mixed_flow_runs_and_what_reads_them(study,
     assert all(s.startswith("results/runs/mixed/") for s in sims), sims
     assert set(jobs) - {"all", "provenance"} - EVERY_CONFIG_CHANGE == {
         "simulate",
+        "run_warnings",
         "mixed_flow_correction",
         "fig12_correction_ratio",
         "fig10_saltation_length_corrected",

@@ -50,6 +50,7 @@ rule build_archive:
         figures=expand(f"{RESULTS}/figures/{{fig}}.{{ext}}", fig=FIGURES, ext=["png", "pdf"]),
         claims=[f"{RESULTS}/claims.md", f"{RESULTS}/claims.json"],
         meta=[f"{RESULTS}/provenance.json", f"{RESULTS}/config.resolved.yaml"],
+        warnings=[RUN_WARNINGS["json"], RUN_WARNINGS["md"]],  # warnings.smk: what the runs fell short of
         runs=(sweep_runs() + calibration_runs()) if config["archive"]["include_runs"] else [],
     output:
         archive=ARCHIVE,

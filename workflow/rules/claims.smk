@@ -4,6 +4,7 @@
 rule claims:
     input:
         **DATASETS,
+        run_warnings=RUN_WARNINGS["json"],  # warnings.smk: the summary of the runs' warnings
     output:
         md=f"{RESULTS}/claims.md",
         json=f"{RESULTS}/claims.json",

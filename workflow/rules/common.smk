@@ -121,7 +121,22 @@ def fig13_shields_from(selection, sweep):
 
 
 FIG13_SHIELDS = fig13_shields_from(config["figures"].get("fig13_shields"), config["sweep"]["shields"])
-CALIB_TAU = float(config["calibration"]["shields"])
+# Figs. 7-8's calibration runs: at the paper's tau* = 0.23 where the sweep has it, otherwise at the
+# sweep's Shields number nearest to it ("auto", the default; a number selects), so that the figures
+# show a flow of this study's (their titles give the paper's value beside it).
+PAPER_CALIBRATION_SHIELDS = 0.23
+
+
+def calibration_shields_from(selection, sweep):
+    if selection not in (None, "auto"):
+        return float(selection)
+    return min((float(t) for t in sweep), key=lambda t: (abs(t - PAPER_CALIBRATION_SHIELDS), t))
+
+
+CALIB_TAU = calibration_shields_from(config["calibration"].get("shields"), config["sweep"]["shields"])
+# the number, not "auto", for everything that reads the config itself (the report's captions, the
+# resolved config and the deposit record of the archive)
+config["calibration"]["shields"] = CALIB_TAU
 CALIB_SEEDS = list(range(1, int(config["calibration"]["seeds"]) + 1))
 MIXED_SEEDS = list(range(1, int(config["mixed_flow"]["seeds"]) + 1))
 # the engine parameters of the coupling (the rest of the section is workflow layout)
@@ -182,6 +197,9 @@ def run_parameters(case, bed, tau, seed):
     for section in ENGINE_SECTIONS:
         values.update(config[section])
     values.update(config["bed_models"][bed])
+    # the fluid is every run's (the clear-water runs' momentum budget in Pa), though its key sits with
+    # the coupling; each dataset records it and refuses runs of different fluids (studylib.py)
+    values["fluid_density"] = float(config["mixed_flow"]["fluid_density"])
     if case == SWEEP_CASE:
         shields = SWEEP_TAU[tau]
     elif case == MIXED_CASE:
@@ -233,6 +251,11 @@ def expected_runs(paths):
     (workflow/scripts/run_check.py): the engine hash and each run's parameters from the config."""
     return {"engine": ENGINE_HASH,
             "runs": {path: run_parameters(*_RUN_PATH.fullmatch(path).groups()) for path in paths}}
+
+
+def study_runs():
+    """Every run file of the study (sweep, coupled, calibration): those of study_run_keys()."""
+    return [RUN_PATTERN.format(case=c, bed=b, tau=t, seed=s) for c, b, t, s in study_run_keys()]
 
 
 def study_run_keys():
@@ -486,7 +509,8 @@ def config_slice(*keys):
 
 
 # What every figure states in its corner (studylib.save_figure): the grain, the slope and the variant.
-FIGURE_STUDY = canonical({"grain_diameter": float(config["physics"]["grain_diameter"]),
+FIGURE_STUDY = canonical({"name": str(config["archive"]["name"]),
+                          "grain_diameter": float(config["physics"]["grain_diameter"]),
                           "specific_gravity": float(config["physics"]["specific_gravity"]),
                           "energy_slope": float(config["physics"]["energy_slope"]),
                           "variant": str(VALIDATION["label"])})

@@ -13,6 +13,7 @@ rule report_pages:
         claims=f"{RESULTS}/claims.md",
         resolved_config=f"{RESULTS}/config.resolved.yaml",
         provenance=f"{RESULTS}/provenance.json",
+        run_warnings=RUN_WARNINGS["json"],  # warnings.smk: the runs' warnings, atop the datasets page
         **DATASETS,
     output:
         claims=report(REPORT_PAGES["claims"], caption="../report/page_claims.rst", category="Study"),

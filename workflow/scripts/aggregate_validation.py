@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 
 import studylib
-from saltation.physics.transport_rate import wong_parker_2006
+from saltation.physics.transport_rate import WONG_PARKER_CRITICAL_SHIELDS, wong_parker_2006
 
 logger = logging.getLogger(__name__)
 
@@ -43,6 +43,19 @@ FERNANDEZ_LUQUE_VAN_BEEK_MAX_SHIELDS = 0.15
 DEM_RANS_VELOCITY_RATIO = (0.55, 0.65)
 DEM_RANS_HEIGHTS_OVER_D = (1.0, 3.0)
 DEM_RANS_SHIELDS = 0.5
+# Near its threshold a relation q* = a (tau* - tau*c)^1.5 says little: a shift delta of tau*c moves q* by
+# a relative 1.5 delta / (tau* - tau*c), which grows without bound as tau* comes down to tau*c, and a ratio
+# to it then measures the two thresholds rather than the transport (at tau* = 0.05 the study's MPM count,
+# tau*c = 0.047, over Wong & Parker's 0.0495 is about 2 (0.003 / 0.0005)^1.5 = 29, whatever the grains do).
+# Wong & Parker's own two fits of the same data put tau*c at 0.0495 (exponent 1.5) and 0.047 (exponent
+# 1.6): their threshold is uncertain by at least the difference, 0.0025. A ratio is taken as evaluable
+# where that uncertainty moves their q* by at most half (so the reference is known to within a factor of
+# about 1.5): tau* - tau*c >= 1.5 x 0.0025 / 0.5 = 0.0075, i.e. tau* >= 0.057.
+WONG_PARKER_THRESHOLD_UNCERTAINTY = round(0.0495 - 0.047, 6)
+WONG_PARKER_MAX_RELATIVE_CHANGE = 0.5
+WONG_PARKER_MARGIN = 1.5 * WONG_PARKER_THRESHOLD_UNCERTAINTY / WONG_PARKER_MAX_RELATIVE_CHANGE
+# transport_rate_over_wong_parker_status: whether a ratio to Wong & Parker can be read, per Shields number
+WONG_PARKER_STATUS = ("evaluable", "near_threshold", "below_threshold")
 # the heights above the bed datum, in d, of the variables flow_velocity_ratio_<k>d
 FLOW_RATIO_LEVELS_OVER_D = (1, 2, 3)
 # the coupled quantities per flow (clear_water: the coupled runs' sweep counterpart; mixed_flow: coupled)
@@ -184,6 +197,14 @@ def validation_dataset(studies, critical_shields):
     return ds
 
 
+def wong_parker_status(shields):
+    """Per Shields number, the index into WONG_PARKER_STATUS: below Wong & Parker's threshold, within
+    WONG_PARKER_MARGIN above it, or evaluable."""
+    excess = np.asarray(shields, dtype=float) - WONG_PARKER_CRITICAL_SHIELDS
+    status = np.where(excess < WONG_PARKER_MARGIN - 1e-12, 1, 0)  # 1e-12: tau* = 0.057 is evaluable
+    return np.where(excess <= 0, 2, status).astype(np.int8)
+
+
 def add_coupled(ds, per_study, shields, dims):
     """``ds`` with the coupled quantities and their ratios to the references (Fernandez Luque & van
     Beek, Wong & Parker, the DEM-RANS band), clear water beside the mixed flow."""
@@ -198,6 +219,19 @@ def add_coupled(ds, per_study, shields, dims):
         "shields",
         wong_parker,
         {"units": "1", "long_name": "q* of Wong & Parker (2006): 3.97 (tau* - 0.0495)^1.5"},
+    )
+    ds["transport_rate_over_wong_parker_status"] = (
+        "shields",
+        wong_parker_status(shields),
+        {
+            "long_name": "whether a q* ratio to Wong & Parker (2006) is evaluable at this Shields number: not within "
+            f"{WONG_PARKER_MARGIN:g} of their threshold {WONG_PARKER_CRITICAL_SHIELDS:g} (where their threshold's "
+            f"uncertainty of {WONG_PARKER_THRESHOLD_UNCERTAINTY:.4f} moves their q* by more than "
+            f"{WONG_PARKER_MAX_RELATIVE_CHANGE:.0%}), nor below it (their q* is 0)",
+            "flag_values": np.arange(len(WONG_PARKER_STATUS), dtype=np.int8),
+            "flag_meanings": " ".join(WONG_PARKER_STATUS),
+            "margin": WONG_PARKER_MARGIN,
+        },
     )
     for flow, suffix in FLOWS.items():
         for name, (units, long_name) in COUPLED.items():
@@ -222,7 +256,12 @@ def add_coupled(ds, per_study, shields, dims):
             ds["transport_rate_over_wong_parker" + suffix] = (
                 dims,
                 ds["transport_rate_star" + suffix].values / wong_parker,
-                {"units": "1", "long_name": f"q* over Wong & Parker's, {WHERE[flow]}"},
+                {
+                    "units": "1",
+                    "long_name": f"q* over Wong & Parker's, {WHERE[flow]} (not evaluable where "
+                    "transport_rate_over_wong_parker_status is not 0: near or below their threshold)",
+                    "ancillary_variables": "transport_rate_over_wong_parker_status",
+                },
             )
     for k in FLOW_RATIO_LEVELS_OVER_D:
         ds[f"flow_velocity_ratio_{k}d"] = (
@@ -275,6 +314,10 @@ def main(snakemake):
     logger.info(f"grain velocity / FLvB - 1: {np.round(ds['grain_velocity_deviation'].values, 2).tolist()}")
     for name in ("particle_velocity_over_fernandez_luque_van_beek_mixed", "transport_rate_over_wong_parker_mixed"):
         logger.info(f"{name}: {np.round(ds[name].values, 2).tolist()}")
+    status = ds["transport_rate_over_wong_parker_status"].values
+    for t, code in zip(ds["shields"].values, status, strict=True):
+        if code:
+            logger.warning(f"q* over Wong & Parker at tau* {t:g}: not evaluable ({WONG_PARKER_STATUS[code]})")
     logger.info(f"U / U_clear 1 d above the bed datum: {np.round(ds['flow_velocity_ratio_1d'].values, 2).tolist()}")
 
 

@@ -6,6 +6,7 @@ analysis.claims, its text); ``claims.report`` assembles them. This script only r
 
 import json
 import logging
+from pathlib import Path
 
 import xarray as xr
 from claims import evaluate_claims, render_markdown
@@ -28,7 +29,16 @@ def main(snakemake):
     ):
         with xr.open_dataset(snakemake.input[name]) as ds:
             datasets[name] = ds.load()
-    report = evaluate_claims(**datasets, thresholds=snakemake.params.thresholds, readings=snakemake.params.readings)
+    # the runs' warnings (run_warnings.py), so that the report says on which runs its verdicts stand
+    run_warnings = (
+        json.loads(Path(snakemake.input.run_warnings).read_text()) if "run_warnings" in snakemake.input.keys() else None
+    )
+    report = evaluate_claims(
+        **datasets,
+        thresholds=snakemake.params.thresholds,
+        readings=snakemake.params.readings,
+        run_warnings=run_warnings,
+    )
     studylib.write_text(snakemake.output.json, json.dumps(report, indent=2) + "\n")
     markdown = render_markdown(
         report, datasets["saltation_statistics"], datasets["velocity_pdfs"], datasets["mixed_flow_correction"]
@@ -36,6 +46,8 @@ def main(snakemake):
     studylib.write_text(snakemake.output.md, markdown)
     for c in report["claims"]:
         logger.info(f"claim {c['id']}: {c['verdict']}")
+    if run_warnings is not None:
+        logger.info(f"run warnings: {run_warnings['runs_with_warnings']} of {run_warnings['runs_read']} runs")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """The study's pages of the Snakemake report (`snakemake --report`), beside its figures: the claims
-report, the validation tables, the resolved config (which config files, the grain, the slope), a
-summary of every dataset (with the runs flagged short of their target, unconverged or mostly
-micro-hops) and the provenance. Each page is a self-contained HTML file."""
+report, the validation tables (a ratio its status flag marks not evaluable struck through), the resolved
+config (which config files, the grain, the slope), a summary of every dataset (under the runs' warnings,
+run_warnings.py, and with the runs flagged short of their target, unconverged or mostly micro-hops) and the
+provenance. Each page is a self-contained HTML file."""
 
 import html
 import json
@@ -91,8 +92,40 @@ def _number(value):
     return "" if not np.isfinite(value) else f"{float(value):.4g}"
 
 
+def status_notes(ds, var):
+    """Per cell of ``var``, the meaning of its CF status flag (its ancillary_variables with flag_meanings) where
+    that flag is not 0, else "": a number the dataset marks as not evaluable says so where it is shown."""
+    notes = xr.full_like(var, "", dtype=object)
+    for name in str(var.attrs.get("ancillary_variables", "")).split():
+        flag = ds.get(name)
+        if flag is None or "flag_meanings" not in flag.attrs or not set(flag.dims) <= set(var.dims):
+            continue
+        codes = (int(v) for v in flag.attrs["flag_values"])
+        meanings = dict(zip(codes, flag.attrs["flag_meanings"].split(), strict=True))
+        text = xr.DataArray(
+            np.array([not_evaluable_note(meanings, int(v)) for v in flag.values.ravel()], dtype=object).reshape(
+                flag.shape
+            ),
+            coords=flag.coords,
+            dims=flag.dims,
+        ).broadcast_like(var)
+        notes = notes.where(text == "", text)
+    return notes
+
+
+def not_evaluable_note(meanings, code):
+    return "" if code == 0 else f"not evaluable: {meanings[code].replace('_', ' ')}"
+
+
+def _cell(value, note):
+    if not note:
+        return f"<td>{_number(value)}</td>"
+    return f"<td><s>{_number(value)}</s> <i>({html.escape(note)})</i></td>"
+
+
 def variable_table(ds, names, rows="bed_model", columns="shields"):
-    """One table per variable: rows x columns (other dimensions selected at their first value)."""
+    """One table per variable: rows x columns (other dimensions selected at their first value); a value its
+    status flag marks as not evaluable is struck through, with the flag's meaning beside it."""
     parts = []
     for name in names:
         if name not in ds:
@@ -102,11 +135,12 @@ def variable_table(ds, names, rows="bed_model", columns="shields"):
         if set(var.dims) != {rows, columns}:
             continue
         var = var.transpose(rows, columns)
+        notes = status_notes(ds, var).transpose(rows, columns)
         units = var.attrs.get("units", "")
         head = "".join(f"<th>{columns} {_number(c)}</th>" for c in var[columns].values)
         body = "".join(
             f"<tr><td>{html.escape(str(r))}</td>"
-            + "".join(f"<td>{_number(v)}</td>" for v in var.sel({rows: r}).values)
+            + "".join(_cell(v, n) for v, n in zip(var.sel({rows: r}).values, notes.sel({rows: r}).values, strict=True))
             + "</tr>"
             for r in var[rows].values
         )
@@ -129,10 +163,19 @@ def validation_page(path):
     )
     body += f"<h3>Fernandez Luque &amp; van Beek (1976), u_p / u*</h3><p>{reference}</p>"
     if "wong_parker" in ds:  # validation datasets before the coupled transport rate have none
+        status = ds.get("transport_rate_over_wong_parker_status")
+        meanings = status.attrs["flag_meanings"].split() if status is not None else []
+        codes = status.values if status is not None else np.zeros(ds.sizes["shields"], dtype=int)
         reference = " ".join(
-            f"τ* {_number(t)}: {_number(v)}" for t, v in zip(ds.shields.values, ds.wong_parker.values, strict=True)
+            f"τ* {_number(t)}: {_number(v)}" + (f" ({meanings[int(c)].replace('_', ' ')})" if c else "")
+            for t, v, c in zip(ds.shields.values, ds.wong_parker.values, codes, strict=True)
         )
         body += f"<h3>Wong &amp; Parker (2006), q*</h3><p>{reference}</p>"
+        if status is not None and codes.any():
+            body += (
+                "<p>Ratios of q* to Wong &amp; Parker near or below their threshold are not evaluable (struck "
+                f"through above): {html.escape(status.attrs['long_name'])}.</p>"
+            )
     return page("Validation tables", body)
 
 
@@ -160,6 +203,26 @@ def dataset_summary(name, path):
             + f"<details><summary>{len(ds.data_vars)} variables</summary><table><tr><th>variable</th><th>dimensions"
             f"</th><th>units</th><th>long name</th></tr>{rows}</table></details>"
         )
+
+
+def warnings_html(summary):
+    """The runs' warnings (run_warnings.py): the headline, one row per kind with its worst run and value."""
+    import run_warnings
+
+    body = f"<h2>Warnings of the runs</h2><p>{html.escape(run_warnings.headline(summary))}, read from the run files"
+    if not summary["kinds"]:
+        return body + ".</p>"
+    rows = "".join(
+        f"<tr><td>{html.escape(k['label'])}</td><td>{k['runs']}</td><td>{html.escape(k['value_name'])}</td>"
+        f"<td>{html.escape(run_warnings.value_text(k['worst'][0]['value']))}</td>"
+        f"<td>{html.escape(k['worst'][0]['run'])}</td><td>{html.escape(str(k['worst'][0]['log']))}</td></tr>"
+        for k in summary["kinds"].values()
+    )
+    return (
+        body + f"; every warned run is in {html.escape(summary['results'])}/run_warnings.md.</p><table><tr><th>warning"
+        "</th><th>runs</th><th>measure</th><th>worst value</th><th>worst run</th><th>its log</th></tr>"
+        f"{rows}</table>"
+    )
 
 
 def config_page(resolved, configfiles):
@@ -194,6 +257,8 @@ def main(snakemake):
     studylib.write_text(out.claims, page("Claims of the paper", markdown_html(Path(inp.claims).read_text())))
     studylib.write_text(out.validation, validation_page(inp.validation))
     datasets = "".join(dataset_summary(name, inp[name]) for name in snakemake.params.datasets)
+    if "run_warnings" in inp.keys():  # first: every dataset stands on these runs
+        datasets = warnings_html(json.loads(Path(inp.run_warnings).read_text())) + datasets
     studylib.write_text(out.datasets, page("Datasets", datasets))
     studylib.write_text(out.config, config_page(inp.resolved_config, snakemake.params.configfiles))
     studylib.write_text(out.provenance, provenance_page(inp.provenance))

@@ -6,7 +6,9 @@ from .views import CONTACTS
 
 
 def velocity_pdf_claim(pdf, thr):
-    """`pdf`: the contact-velocity PDFs of the clear-water flow (no flow dimension)."""
+    """`pdf`: the contact-velocity PDFs of the clear-water flow (no flow dimension). Each check carries
+    the numbers it is judged on (and, for the temporarily-set bed, the irregular bed's to compare), no
+    other: a rank correlation beside a check of ranges reads as if it were used."""
     beds, tau = bed_models(pdf), pdf["shields"].values
     checks = []
     trend = {}
@@ -16,10 +18,8 @@ def velocity_pdf_claim(pdf, thr):
             trend[(bed, contact)] = dict(
                 peak=s["peak_density"].values,
                 mode=s["mode"].values,
-                mean=s["mean_speed"].values,
                 rho_peak=rho(tau, s["peak_density"].values),
                 rho_mode=rho(tau, s["mode"].values),
-                rho_mean=rho(tau, s["mean_speed"].values),
             )
     for bed in ("irregular", "regular"):
         for contact in CONTACTS:
@@ -32,7 +32,6 @@ def velocity_pdf_claim(pdf, thr):
                     reason=trend_reason(tau, t["peak"], t["mode"]),
                     rho_peak=t["rho_peak"],
                     rho_mode=t["rho_mode"],
-                    rho_mean_speed=t["rho_mean"],
                     peak_density=t["peak"],
                     mode_m_per_s=t["mode"],
                 )
@@ -51,8 +50,6 @@ def velocity_pdf_claim(pdf, thr):
                 relative_range_mode=rel_range(t["mode"]),
                 irregular_relative_range_peak=rel_range(ti["peak"]),
                 irregular_relative_range_mode=rel_range(ti["mode"]),
-                rho_peak=t["rho_peak"],
-                rho_mode=t["rho_mode"],
             )
         )
     return claim(

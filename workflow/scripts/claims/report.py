@@ -33,10 +33,12 @@ def evaluate_claims(
     thresholds,
     validation=None,
     readings=None,
+    run_warnings=None,
 ):
     """The report written as claims.json, from the datasets as the aggregations write them (the
     validation dataset optional: without it the report has no validation part), the claims judged
-    under ``readings`` (config.yaml's readings section; the defaults of claims.readings without it)."""
+    under ``readings`` (config.yaml's readings section; the defaults of claims.readings without it);
+    ``run_warnings`` the summary of the runs' warnings (run_warnings.py; without it the report has none)."""
     thr = dict(thresholds)
     st = saltation_statistics.sel(flow=CLEAR_WATER)
     pdf = velocity_pdfs.sel(flow=CLEAR_WATER)
@@ -75,7 +77,33 @@ def evaluate_claims(
         "seeds": int(st.sizes["seed"]),
         "engine_source_hash": st.attrs.get("engine_source_hash"),
         **({"validation": validation_summary(validation, thr)} if validation is not None else {}),
+        **({"run_warnings": warnings_summary(run_warnings)} if run_warnings is not None else {}),
     }
+
+
+def warnings_summary(summary):
+    """What claims.json keeps of the runs' warnings: the counts and worst cases, not the per-run listing."""
+    return {k: v for k, v in summary.items() if k != "runs"}
+
+
+def run_warnings_section(summary):
+    """claims.md: the warnings the run files carry (run_warnings.py), right under the verdicts, since every
+    number of the report stands on these runs."""
+    if summary is None:
+        return []
+    from run_warnings import headline, kinds_table
+
+    lines = ["", "## Warnings of the runs", ""]
+    if not summary["kinds"]:
+        return lines + [f"{headline(summary)} (read from the run files).".capitalize()]
+    lines += [
+        f"{headline(summary).capitalize()}, read from the files themselves; the verdicts below stand on these "
+        "runs. Every warned run, with its value, is in `run_warnings.md` beside this report; each run's job "
+        f"log is `{summary['logs']}`.",
+        "",
+        *kinds_table(summary),
+    ]
+    return lines
 
 
 def validation_section(summary):
@@ -129,6 +157,18 @@ def checks_passed(c):
     """'passed/checks', with the checks that could not be evaluated named beside."""
     passed, _, missing = counts(c["checks"])
     return f"{passed}/{len(c['checks'])}" + (f" ({missing} not evaluable)" if missing else "")
+
+
+def shown_numbers(check):
+    """The numbers claims.md prints under a check: all of them, except under a check that could not be
+    evaluated the ones that could not be computed (the "why" line says why; a column of nan says nothing)."""
+    if check["status"] != NOT_EVALUABLE:
+        return check["numbers"]
+    return {name: v for name, v in check["numbers"].items() if not _missing(v)}
+
+
+def _missing(v):
+    return v is None or (isinstance(v, list) and all(_missing(x) for x in v))
 
 
 def fmt(v):
@@ -306,13 +346,14 @@ def render_markdown(report, saltation_statistics, velocity_pdfs, mixed_flow_corr
     ]
     for c in claims:
         lines.append(f"| {c['id']} | {c['figures']} | **{c['verdict']}** | {checks_passed(c)} |")
+    lines += run_warnings_section(report.get("run_warnings"))
     for c in claims:
         lines += ["", f"## Claim {c['id']} (Fig. {c['figures']}): {c['verdict']}", "", f"> {c['statement']}", ""]
         for k in c["checks"]:
             lines.append(f"- {STATUS_LABEL[k['status']]}: {k['check']}")
             if k.get("reason"):
                 lines.append(f"  - why: {k['reason']}")
-            for name, v in k["numbers"].items():
+            for name, v in shown_numbers(k).items():
                 lines.append(f"  - {name}: {fmt(v)}")
         if c.get("note"):
             lines += ["", c["note"]]
