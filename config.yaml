@@ -115,7 +115,8 @@ numerics:                          # docs/model.md §5, §11; chosen for the 15-
 
 mixed_flow:                        # the two-way coupled runs behind Fig. 12 and the corrected Figs. 10-11, one
   fluid_density: 1000.0            # per (bed model, sweep Shields number, seed 1..seeds) (docs/mixed_flow.md).
-  coupling_relaxation: 0.5         # Only those runs receive this section: changing it reruns nothing else.
+  coupling_relaxation: 0.5         # Only those runs receive this section (changing it reruns nothing else),
+                                   # but fluid_density, which every run gets (the budget in Pa).
   coupling_tolerance: 0.05         # in u*: largest |U_run - U_implied| at which the coupling has converged
   coupling_stopping_rule: noise_aware  # also converged when the mean residual of the last 3-5 full-length
                                    # iterations is below the tolerance (last_change: one iteration's, as before)
@@ -140,7 +141,7 @@ sweep:                             # Figs. 9-13, Table-2 coefficients
   seeds: 7                         # seeds 1..n per (bed model, Shields number): SE of Figs. 10-11 about 2 % at most
 
 calibration:                       # Figs. 7-8, docs/model.md §3
-  shields: 0.23
+  shields: auto                    # the paper's 0.23 where the sweep has it, else the sweep's nearest; a number selects
   seeds: 4
   cases:
     - {bed_model: temporarily_set, bed_restitution_tangential: 0.70, bed_restitution_normal: 0.40}

@@ -204,6 +204,23 @@ def test_fig13_follows_a_changed_sweep_and_its_error_prints_numbers(workdir):
     assert_rejected(proc, workdir, "0.7 is not one of sweep.shields [0.06, 0.08, 0.1, 0.15, 0.2, 0.23, 0.3, 0.4, 0.5]")
 
 
+def test_figs_7_8_runs_move_to_the_sweeps_shields_number_nearest_the_papers_023(workdir):
+    # arrange: a sweep without the paper's 0.23, calibration.shields left at auto
+    def sweep_without_023(c):
+        c["sweep"].update(shields=[0.08, 0.2, 0.3])
+
+    # act
+    auto = dry_run(workdir, sweep_without_023, "existence_density")
+    chosen = dry_run(
+        workdir, lambda c: (sweep_without_023(c), c["calibration"].update(shields=0.3)), "existence_density"
+    )
+    # assert: auto takes 0.2 (nearest 0.23), a number is taken as it is
+    assert auto.returncode == 0 and chosen.returncode == 0, auto.stderr + chosen.stderr
+    assert "results/runs/calib-e0.70-f0.40/regular/tau-0.2/seed-1.nc" in auto.stdout, auto.stdout[-3000:]
+    assert "tau-0.23" not in auto.stdout
+    assert "results/runs/calib-e0.70-f0.40/regular/tau-0.3/seed-1.nc" in chosen.stdout
+
+
 def test_unknown_reading_of_the_report(workdir):
     assert_rejected(
         run_with(workdir, lambda c: c["readings"].update(hop="camera")), workdir, "'camera' is not one of", "hop"

@@ -45,7 +45,9 @@ rule fig07_existence_temporarily_regular:
         png=report(f"{RESULTS}/figures/fig07_existence_temporarily_regular.png", caption="../report/fig07_existence_temporarily_regular.rst", category="Figures"),
         pdf=f"{RESULTS}/figures/fig07_existence_temporarily_regular.pdf",
     params:
-        figure=figure_params(cases=config["figures"]["fig07_cases"], height_max_over_d=config["figures"]["height_max_over_d"]),
+        # the sweep's Shields numbers: the figure says when its calibration runs are at none of them
+        figure=figure_params(cases=config["figures"]["fig07_cases"], height_max_over_d=config["figures"]["height_max_over_d"],
+                             sweep_shields=list(SWEEP_TAU.values())),
     log:
         f"{RESULTS}/logs/figures/fig07_existence_temporarily_regular.log",
     threads: 1
@@ -63,7 +65,9 @@ rule fig08_existence_regular_irregular:
         png=report(f"{RESULTS}/figures/fig08_existence_regular_irregular.png", caption="../report/fig08_existence_regular_irregular.rst", category="Figures"),
         pdf=f"{RESULTS}/figures/fig08_existence_regular_irregular.pdf",
     params:
-        figure=figure_params(cases=config["figures"]["fig08_cases"], height_max_over_d=config["figures"]["height_max_over_d"]),
+        # the sweep's Shields numbers: the figure says when its calibration runs are at none of them
+        figure=figure_params(cases=config["figures"]["fig08_cases"], height_max_over_d=config["figures"]["height_max_over_d"],
+                             sweep_shields=list(SWEEP_TAU.values())),
     log:
         f"{RESULTS}/logs/figures/fig08_existence_regular_irregular.log",
     threads: 1

@@ -197,8 +197,13 @@ properties:
     additionalProperties: false
     properties:
       shields:
-        type: number
-        exclusiveMinimum: 0
+        description: "the Shields number of Figs. 7-8's calibration runs, or auto (the default): the paper's
+          0.23 where the sweep has it, otherwise the sweep's Shields number nearest to it"
+        oneOf:
+        - type: number
+          exclusiveMinimum: 0
+        - const: auto
+        default: auto
       seeds:
         type: integer
         minimum: 1

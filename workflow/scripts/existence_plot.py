@@ -3,8 +3,29 @@
 import xarray as xr
 
 import studylib
+from sweep_plot import wrapped_note
 
 LINES = ["-", "--", "-.", ":"]
+PAPER_SHIELDS = 0.23  # the Shields number of the paper's Figs. 7 and 8
+
+
+def same_shields(a, b):
+    # as the study names its Shields numbers (common.smk tau_label): two that print alike are one
+    return f"{float(a):g}" == f"{float(b):g}"
+
+
+def shields_title(shields, paper=PAPER_SHIELDS):
+    """The figure's Shields number, with the paper's beside it where the study's differs."""
+    title = f"$\\tau_*$ = {float(shields):g}"
+    return title if same_shields(shields, paper) else f"{title} (paper: {paper:g})"
+
+
+def off_sweep_note(shields, sweep_shields):
+    """A sentence for the note when the calibration runs are at a Shields number the sweep does not have."""
+    if not sweep_shields or any(same_shields(shields, t) for t in sweep_shields):
+        return ""
+    listed = ", ".join(f"{float(t):g}" for t in sweep_shields)
+    return f"\ntau* = {float(shields):g} is calibration.shields, not one of the sweep's Shields numbers ({listed})"
 
 
 def plot_existence(snakemake, title):
@@ -31,9 +52,11 @@ def plot_existence(snakemake, title):
         ax.set_xlim(left=0)
         ax.set_xlabel(r"existence probability density $p(y)\,d$")
         ax.set_ylabel(r"height of the grain centre $y / d$")
-        ax.set_title(f"{title}  ($\\tau_*$ = {float(ds['shields']):g})")
+        ax.set_title(f"{title}\n{shields_title(ds['shields'])}")
         ax.legend(fontsize=7, loc="upper right")
-        studylib.figure_note(
-            fig, f"band: ±1 standard error over {ds.sizes['seed']} seeds; triangles: centroid of each density"
+        wrapped_note(
+            fig,
+            f"band: ±1 standard error over {ds.sizes['seed']} seeds; triangles: centroid of each density"
+            + off_sweep_note(ds["shields"], opts.get("sweep_shields")),
         )
     studylib.save_figure(fig, snakemake.output.png, snakemake.output.pdf, opts["dpi"], opts.get("study"))

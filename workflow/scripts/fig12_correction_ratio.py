@@ -4,14 +4,16 @@ against the Shields number, one series per bed model."""
 import xarray as xr
 
 import studylib
-from sweep_plot import errorbar_series
+from sweep_plot import errorbar_series, wrapped_note
 
 
 def main(snakemake):
     plt = studylib.setup_matplotlib()
     opts = snakemake.params.figure
     with xr.open_dataset(snakemake.input[0]) as ds:
-        fig, axes = plt.subplots(1, 3, figsize=(11, 3.5))
+        # the layout engine spaces the panels by their labels: with fixed spacing the third panel's two-storey
+        # y-label ran into the middle panel
+        fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), layout="constrained")
         panels = (
             ("ratio_saltation_length", r"$R_L = L_{mixed} / L_{clear}$"),
             ("ratio_saltation_height", r"$R_H = H_{mixed} / H_{clear}$"),
@@ -29,7 +31,7 @@ def main(snakemake):
         axes[0].legend(fontsize=7)
         fig.suptitle("Fig. 12  Clear-water / mixed-flow correction (two-way coupled PSI-cell model)")
         seeds = ds.sizes["seed"]
-        studylib.figure_note(
+        wrapped_note(
             fig,
             f"ratio paired within each coupled run (first iteration = clear water, same seed); "
             f"mean over {seeds} seed(s), error bars: seed-to-seed standard error",

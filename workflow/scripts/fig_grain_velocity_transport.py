@@ -5,14 +5,15 @@ and beside it the transport rate over Meyer-Peter & Mueller: clear water (filled
 import xarray as xr
 
 import studylib
-from sweep_plot import errorbar_series
+from sweep_plot import errorbar_series, wrapped_note
 
 
 def main(snakemake):
     plt = studylib.setup_matplotlib()
     with xr.open_dataset(snakemake.input[0]) as ds:
         ds = ds.load()
-    fig, (left, right) = plt.subplots(1, 2, figsize=(8.6, 3.6))
+    # one legend for both panels, beside them: in a panel it covered the data of that panel
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10.0, 3.8), layout="constrained")
     tau = ds["shields"].values
     for k, bed in enumerate(ds["bed_model"].values):
         for flow, filled, ls in (("clear_water", True, "-"), ("mixed_flow", False, "--")):
@@ -35,16 +36,16 @@ def main(snakemake):
     right.set_ylabel(r"transport rate $q / q_{MPM}$")
     left.set_title("Grain velocity", fontsize=9)
     right.set_title("Transport rate", fontsize=9)
-    left.legend(fontsize=5.5, ncol=2)
-    right.legend(fontsize=6)
+    handles, labels = left.get_legend_handles_labels()
+    more, names = right.get_legend_handles_labels()
+    fig.legend(handles + more, labels + names, loc="outside right center", fontsize=7)
     closure = ds.attrs.get("coupling_closure", "")
-    studylib.figure_note(
+    wrapped_note(
         fig,
         "filled, solid: clear water with the Meyer-Peter & Mueller grain count; open, dashed: the converged mixed "
         f"flow with the grain-count closure {closure}. Error bars: seed-to-seed standard error. Fernandez Luque & "
         "van Beek fitted their relation at tau* up to about 0.1.",
     )
-    fig.tight_layout()
     studylib.save_figure(
         fig,
         snakemake.output.png,

@@ -8,16 +8,21 @@ compared with (open, other line styles):
   dimensionless transport rate q* against Wong & Parker (2006), and the mixed-flow velocity over the
   clear-water one 1 and 3 d above the bed datum against the DEM-RANS band;
 - bottom row: the coupled flow profile over the clear-water log law, U(y) / U_clear(y), at the
-  smallest and the largest Shields number, with the DEM-RANS band 1-3 d above the bed (at tau* about
-  0.5) marked."""
+  smallest and the largest Shields number, with the DEM-RANS band 1-3 d above the bed marked on the
+  profile whose Shields number is theirs (tau* about 0.5, within DEM_RANS_SHIELDS_TOLERANCE); a profile
+  without one says so."""
 
 import numpy as np
 import xarray as xr
 
 import studylib
+from sweep_plot import wrapped_note
 
 LINE_STYLES = ("-", "--", ":", "-.")
 CLEAR_ALPHA = 0.3  # the clear-water values beside the coupled ones
+# Relative: the DEM-RANS band is the flow at its own Shields number; a profile further from it than this
+# is another flow (the band is a function of tau*), so it gets no band.
+DEM_RANS_SHIELDS_TOLERANCE = 0.1
 
 
 def series(ax, ds, name, model, bed, filled, ls, label, alpha=1.0, errors=True):
@@ -67,6 +72,21 @@ def dem_rans_band(ax, ds, vertical):
         ax.fill_between([low, high], heights[0], heights[-1], color="0.8", lw=0, zorder=0, label=label)
     else:
         ax.errorbar([tau], [0.5 * (low + high)], yerr=[[0.5 * (high - low)]], color="k", lw=2.5, capsize=4, label=label)
+
+
+def dem_rans_applies(profile_shields, reference_shields, tolerance=DEM_RANS_SHIELDS_TOLERANCE):
+    """Whether a flow profile at ``profile_shields`` is at the DEM-RANS reference's Shields number."""
+    return abs(float(profile_shields) - float(reference_shields)) <= tolerance * float(reference_shields)
+
+
+def profile_title(ds, profile_shields, with_reference):
+    """A profile panel's title; one without the DEM-RANS band says whose Shields number the band is at
+    (in the title, where no curve runs under it)."""
+    title = f"Coupled flow profile, τ* = {profile_shields:g}"
+    if with_reference:
+        return title
+    lower = ds["dem_rans_velocity_ratio_lower"]
+    return f"{title}\nno DEM-RANS reference: theirs is at τ* ≈ {float(lower.attrs['shields']):g}"
 
 
 def main(snakemake):
@@ -123,22 +143,25 @@ def main(snakemake):
     for ax, title in zip(axes[:2].ravel(), titles, strict=True):
         ax.set_xlabel(r"Shields number $\tau_*$")
         ax.set_title(title, fontsize=9)
-    for k, ax in enumerate(axes[2, :2]):
+    reference_shields = float(ds["dem_rans_velocity_ratio_lower"].attrs["shields"])
+    for ax, profile_shields in zip(axes[2, :2], tau_profiles, strict=True):
         ax.axvline(1.0, color="0.5", lw=0.8)
         ax.set_xlabel(r"$U(y) / U_{clear}(y)$, coupled")
         ax.set_ylabel("height above the bed datum / d")
-        ax.set_title(f"Coupled flow profile, τ* = {tau_profiles[k]:g}", fontsize=9)
         ax.set_xlim(0.0, 1.2)
-    dem_rans_band(axes[2, 1], ds, vertical=True)
+        with_reference = dem_rans_applies(profile_shields, reference_shields)
+        if with_reference:
+            dem_rans_band(ax, ds, vertical=True)
+        ax.set_title(profile_title(ds, profile_shields, with_reference), fontsize=9)
     axes[2, 2].axis("off")
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    for ax in (axes[1, 0], axes[1, 1], axes[1, 2], axes[2, 1]):
+    for ax in (axes[1, 0], axes[1, 1], axes[1, 2], axes[2, 0], axes[2, 1]):
         more, names = ax.get_legend_handles_labels()
         keep = [i for i, n in enumerate(names) if n not in labels]
         handles += [more[i] for i in keep]
         labels += [names[i] for i in keep]
     axes[2, 2].legend(handles, labels, fontsize=6.5, loc="upper left", frameon=False)
-    studylib.figure_note(
+    wrapped_note(
         fig,
         f"filled, solid: {models[0]}"
         + "".join(f"; open, {LINE_STYLES[m % 4]}: {model}" for m, model in enumerate(models) if m)

@@ -1,8 +1,15 @@
-"""Figs. 9-12 share the sweep layout: a quantity against the Shields number, one series per bed."""
+"""Figs. 9-12 share the sweep layout: a quantity against the Shields number, one series per bed; every
+figure's note below its panels is wrapped here to the figure's width."""
+
+import textwrap
 
 import numpy as np
 
 import studylib
+
+NOTE_POINTS = 6.5  # the font size of studylib.figure_note
+# A character of the note's font is about 0.55 of its size wide on average (DejaVu Sans, lower case and digits).
+NOTE_CHARACTER_EM = 0.55
 
 
 def errorbar_series(ax, ds, name, scale, bed, filled=True, label=None, offset=0.0, flow="clear_water", ls="-"):
@@ -28,6 +35,13 @@ def errorbar_series(ax, ds, name, scale, bed, filled=True, label=None, offset=0.
     )
 
 
+def wrapped_note(fig, text):
+    """studylib.figure_note with each line of ``text`` wrapped to the figure's width: a note wider than the
+    figure makes savefig's tight bounding box widen the canvas, leaving a blank strip beside the panels."""
+    width = max(20, int(fig.get_figwidth() * 72 / (NOTE_POINTS * NOTE_CHARACTER_EM)))
+    studylib.figure_note(fig, "\n".join(textwrap.fill(line, width) for line in text.split("\n")))
+
+
 def mean_against_shields(snakemake, name, figure, symbol, word):
     """Figs. 10 and 11: a clear-water mean saltation statistic per bed against the Shields number."""
     import xarray as xr
@@ -35,7 +49,8 @@ def mean_against_shields(snakemake, name, figure, symbol, word):
     plt = studylib.setup_matplotlib()
     with xr.open_dataset(snakemake.input[0]) as ds:
         d = float(ds.attrs["grain_diameter"])
-        fig, ax = plt.subplots(figsize=(4.6, 3.6))
+        # the legend beside the panel, where it covers no data point; the layout engine sizes the panel around it
+        fig, ax = plt.subplots(figsize=(6.4, 3.6), layout="constrained")
         for k, bed in enumerate(ds["bed_model"].values):
             errorbar_series(ax, ds, name, 1 / d, bed, label=studylib.BED_LABELS[bed], offset=0.01 * (k - 1))
             errorbar_series(
@@ -52,8 +67,8 @@ def mean_against_shields(snakemake, name, figure, symbol, word):
         ax.set_xlabel(r"Shields number $\tau_*$")
         ax.set_ylabel(rf"mean saltation {word} ${symbol} / d$")
         ax.set_title(f"Fig. {figure}  Mean saltation {word} (clear water)")
-        ax.legend(fontsize=6, ncol=2)
-        studylib.figure_note(
+        fig.legend(loc="outside right center", fontsize=7)
+        wrapped_note(
             fig,
             "filled, solid: every saltation from contact to contact (the paper's hop); open, dashed: the saltations "
             "no grain collision relayed.\nerror bars: seed-to-seed standard error; mixed-flow correction (Fig. 12) "
