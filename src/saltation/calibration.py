@@ -18,8 +18,10 @@ starting with '#' are comments):
 Every candidate (e, f) is run at every Shields number of the targets with the same seeds (common
 random numbers): the misfit is a deterministic function of (e, f), smooth on the scale the fit
 cares about. The misfit is scanned on a grid first (the surface of the report); Gauss-Newton steps
-from its best point, with the Jacobian regressed over a small design of candidates, then find the
-minimum (``calibrate``), and the standard errors come from that Jacobian.
+from its best point, with the Jacobian regressed over a small design of candidates, then look for the
+minimum (``calibrate``). The fit reported is the best candidate evaluated, with the standard errors of
+the nearest design's Jacobian, the chi^2 test of whether any (e, f) fits the targets at all, and every
+candidate's runs with their group-stage length and quality flags.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import run_quality
 from .impl import layout
 from .parameters import ParameterError, RunParameters
 from .simulation import simulate
@@ -232,7 +235,17 @@ def predictions(base: RunParameters, e: float, f: float, shields: list[float], s
         u_star = params.friction_velocity
         edges = group.statistics.height_edges / d
         nan = float("nan")
+        hops = len(group.window_hops())
+        micro_hops = 1 - len(salt) / max(1, hops)
+        flags = run_quality.stage_flags(len(salt), params.group_target_saltations, group.converged, micro_hops)
         return dict(
+            run=dict(
+                shields=tau,
+                seed=seed,
+                group_simulated_time=float(group.window_end),
+                saltations=len(salt),
+                quality_flags=run_quality.flag_names(flags),
+            ),
             mean_length=float(salt[:, layout.H_LENGTH].mean() / d) if len(salt) else nan,
             mean_height=float(salt[:, layout.H_HEIGHT].mean() / d) if len(salt) else nan,
             mean_grain_velocity=group.statistics.mean_particle_velocity() / u_star,
@@ -251,6 +264,7 @@ def predictions(base: RunParameters, e: float, f: float, shields: list[float], s
         out[tau] = {key: float(np.mean([r[key] for r in mine])) for key in SCALARS}
         out[tau]["density_centres"] = mine[0]["density_centres"]
         out[tau]["existence_density"] = np.mean([r["existence_density"] for r in mine], axis=0)
+        out[tau]["runs"] = [r["run"] for r in mine]
     return out
 
 
@@ -349,6 +363,55 @@ def identifiability(jacobian, se: tuple, candidates: np.ndarray, chi2_min: float
 
 
 # --- the fit -------------------------------------------------------------------------------------------
+# A fit is rejected as a misfit when its chi^2 (the sum of squared residuals in target uncertainties) is
+# beyond what chance gives in 99 % of fits with the right model: the chi^2 test on n - 2 degrees of freedom
+# (n targets, two fitted coefficients) at the 1 % level. The residuals also hold the run-to-run noise of
+# the model, which the uncertainties leave out, so a stricter level (5 %) would reject good fits of
+# short runs; the 1 % level rejects only fits that no noise explains.
+MISFIT_SIGNIFICANCE = 0.01
+
+
+@dataclass(frozen=True)
+class GoodnessOfFit:
+    """The chi^2 test of the fit: chi^2 on n - 2 degrees of freedom, its p-value, and the target the
+    model misses most (its residual in sigma)."""
+
+    chi2: float
+    degrees_of_freedom: int
+    p_value: float  # nan without a degree of freedom (two targets fit two coefficients exactly)
+    worst_target: int  # index into the fit's targets
+    worst_residual: float
+
+    @property
+    def misfit(self) -> bool:
+        return math.isfinite(self.p_value) and self.p_value < MISFIT_SIGNIFICANCE
+
+
+def goodness_of_fit(r: np.ndarray) -> GoodnessOfFit:
+    from scipy.stats import chi2 as chi2_distribution
+
+    chi2 = float(np.sum(r**2))
+    dof = len(r) - len(COEFFICIENTS)
+    p_value = float(chi2_distribution.sf(chi2, dof)) if dof > 0 else float("nan")
+    worst = int(np.argmax(np.abs(r)))
+    return GoodnessOfFit(chi2, dof, p_value, worst, float(r[worst]))
+
+
+def target_label(t: Target) -> str:
+    """A target as a reader names it: 'mean_length at tau* 0.06' (and the height of a density)."""
+    height = "" if not math.isfinite(t.height_over_d) else f", {t.height_over_d:g} d up"
+    return f"{t.quantity} at tau* {t.shields:g}{height}"
+
+
+def misfit_warning(fit: GoodnessOfFit, targets: list[Target]) -> str:
+    return (
+        f"no (e, f) fits these targets: chi^2 = {fit.chi2:.3g} on {fit.degrees_of_freedom} degrees of freedom "
+        f"(p = {fit.p_value:.2g} < {MISFIT_SIGNIFICANCE:g}, mean squared residual {fit.chi2 / len(targets):.3g}); "
+        f"the worst target, {target_label(targets[fit.worst_target])}, is missed by {fit.worst_residual:+.1f} sigma: "
+        "not a calibration (the model, its run length or the targets are at odds)"
+    )
+
+
 @dataclass
 class CalibrationResult:
     bed_model: str
@@ -356,7 +419,7 @@ class CalibrationResult:
     f: float
     e_se: float
     f_se: float
-    misfit: float  # mean squared residual at the optimum
+    misfit: float  # mean squared residual at the reported point
     grid_e: np.ndarray
     grid_f: np.ndarray
     grid_misfit: np.ndarray  # [len(grid_f), len(grid_e)]
@@ -372,12 +435,30 @@ class CalibrationResult:
     identifiability: Identifiability | None = None
     warnings: list[str] = field(default_factory=list)
     fits_dry_normal: bool = False  # the wet option is on: f is the dry coefficient
+    best_candidate: int = 0  # the reported point's number among the candidates (1-based, as the progress lines)
+    last_step_point: tuple = ()  # (e, f) where the last Gauss-Newton step landed (the best only if it is)
+    goodness: GoodnessOfFit | None = None
+    candidate_runs: list = field(default_factory=list)  # per candidate: its runs' group-stage length and flags
 
     @property
     def calibrated(self) -> bool:
-        """Inside its bounds and identified, both coefficients: only then is the fit a calibration."""
+        """Inside its bounds, identified (both coefficients) and not rejected by the chi^2 test: only then
+        is the fit a calibration."""
         ident = self.identifiability
-        return not any(self.on_bound.values()) and ident is not None and all(ident.identified.values())
+        misfit = self.goodness is not None and self.goodness.misfit
+        return not any(self.on_bound.values()) and ident is not None and all(ident.identified.values()) and not misfit
+
+    def not_a_calibration_because(self) -> list[str]:
+        """Why the fit is not a calibration (empty when it is one), in a few words each."""
+        out = [f"{name} on its {where} bound" for name, where in self.on_bound.items() if where]
+        ident = self.identifiability
+        if ident is None:
+            out.append("identifiability unknown")
+        else:
+            out += [f"{name} not identified" for name in COEFFICIENTS if not ident.identified[name]]
+        if self.goodness is not None and self.goodness.misfit:
+            out.append(f"misfit (chi^2 p = {self.goodness.p_value:.2g})")
+        return out
 
 
 REFINEMENTS = 3  # Gauss-Newton steps on a regression of the residuals over a 3 x 3 design
@@ -393,9 +474,13 @@ def calibrate(
     bounded linear least-squares problem with scipy's ``lsq_linear``. A regression over nine candidates
     averages out the noise that a chaotic simulation leaves in every prediction even with common random
     numbers (a candidate a hair away from another follows other trajectories), which defeats finite
-    differences. Standard errors: s^2 (B^T B)^-1 from the last regression's Jacobian B,
-    s^2 = max(1, |r|^2 / (n - 2)). ``progress(count, (e, f), misfit, phase)`` is called per new candidate.
-    Targets that cannot identify (e, f) are refused (ParameterError) before any run."""
+    differences. The point reported is the best candidate evaluated (the lowest chi^2; the first of
+    equal ones), which the last step's point need not be: on a misfit as noisy as a simulation's, a
+    step predicted by the linear model can land higher than a candidate of a design before it.
+    Standard errors: s^2 (B^T B)^-1 from the Jacobian B of the regression whose design centre is nearest
+    the reported point, s^2 = max(1, |r|^2 / (n - 2)). ``progress(count, (e, f), misfit, phase)`` is
+    called per new candidate. Targets that cannot identify (e, f) are refused (ParameterError) before
+    any run."""
     warnings = check_identifiable(targets)
     bounds = physical_bounds(base)
     low = np.array([bounds[name].low for name in COEFFICIENTS])
@@ -421,15 +506,28 @@ def calibrate(
     j, i = np.unravel_index(np.nanargmin(surface), surface.shape)
     point = np.array([grid_e[i], grid_f[j]])
     half_width = 0.5 * (high - low) / max(1, grid_points - 1)
-    jacobian = None
+    designs = []  # (centre, Jacobian regressed over its design) of every step
     for step in range(REFINEMENTS):
         phase[0] = f"gauss-newton {step + 1}/{REFINEMENTS}"
-        point, jacobian = gauss_newton_step(residual, point, half_width, low, high)
+        centre = point
+        point, jacobian = gauss_newton_step(residual, centre, half_width, low, high)
+        designs.append((centre, jacobian))
         half_width = half_width * 0.5
     phase[0] = "final"
+    last_step_point = point
+    model(last_step_point)  # the last step's point is a candidate like any other
+    keys = list(cache)
+    chi2s = np.array([float(np.sum(residuals(cache[key], targets) ** 2)) for key in keys])
+    best = int(np.argmin(chi2s))  # argmin: the first of equal candidates, so a re-run picks the same
+    point = np.array(keys[best], dtype=float)
     r = residual(point)
     chi2 = float(np.sum(r**2))
     s2 = max(1.0, chi2 / max(1, len(r) - 2))
+    # the Jacobian is that of the design nearest the reported point (in units of the bounds' widths)
+    jacobian = None
+    if designs:
+        distances = [float(np.linalg.norm((centre - point) / (high - low))) for centre, _ in designs]
+        jacobian = designs[int(np.argmin(distances))][1]
     e_se = f_se = float("nan")
     if jacobian is not None:
         try:
@@ -437,8 +535,8 @@ def calibrate(
             e_se, f_se = (float(math.sqrt(max(v, 0.0))) for v in np.diag(covariance))
         except np.linalg.LinAlgError:
             pass
-    candidates = np.array([(e, f, float(np.sum(residuals(p, targets) ** 2))) for (e, f), p in cache.items()])
-    ident = identifiability(jacobian, (e_se, f_se), candidates, min(chi2, float(candidates[:, 2].min())), s2)
+    candidates = np.array([(e, f, chi2s[k]) for k, (e, f) in enumerate(keys)])
+    ident = identifiability(jacobian, (e_se, f_se), candidates, chi2, s2)
     candidates[:, 2] /= len(targets)  # the report's candidates carry the mean squared residual
     on_bound = {}
     for k, name in enumerate(COEFFICIENTS):
@@ -447,7 +545,19 @@ def calibrate(
         )
         if on_bound[name]:
             warnings.append(f"{name} = {point[k]:.3f} ends on its {on_bound[name]} bound: not a calibration")
+    goodness = goodness_of_fit(r)
+    if goodness.misfit:
+        warnings.append(misfit_warning(goodness, targets))
     predicted = model(point)
+    candidate_runs = [
+        dict(
+            candidate=k + 1,
+            e=key[0],
+            f=key[1],
+            runs=[run for tau in shields for run in cache[key][tau].get("runs", [])],
+        )
+        for k, key in enumerate(keys)
+    ]
     return CalibrationResult(
         base.bed_model,
         float(point[0]),
@@ -470,6 +580,10 @@ def calibrate(
         identifiability=ident,
         warnings=warnings + ident.warnings,
         fits_dry_normal=base.wet_restitution_coefficient > 0,
+        best_candidate=best + 1,
+        last_step_point=(float(last_step_point[0]), float(last_step_point[1])),
+        goodness=goodness,
+        candidate_runs=candidate_runs,
     )
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import yaml
 
 from . import ParameterError, RunParameters, __version__
+from .output.atomic import DiskFullError
 from .parameters import BED_MODELS, PARAMETER_DOCS, parameter_specs
 
 # The sections of the study's config.yaml that hold engine parameters (parameter_schema.CONFIG_SECTIONS),
@@ -25,6 +26,9 @@ STUDY_ENGINE_SECTIONS = ("physics", "extensions", "geometry", "hops", "numerics"
 STUDY_BED_SECTION = "bed_models"
 
 EXIT_BAD_INPUT = 2
+# a run-time failure that no input could have avoided (the disk filled while the output was written),
+# as `saltation verify`'s 1 for a damaged archive
+EXIT_RUN_FAILED = 1
 
 SHORT_OPTIONS = {"bed_model": "--bed"}
 
@@ -51,7 +55,8 @@ def build_parser() -> argparse.ArgumentParser:
         allow_abbrev=False,
         help="run one simulation and write its netCDF file",
         description="Every parameter is checked before the run starts (its range and the reason for it are "
-        "shown below), with the estimate of the run's memory and particle-steps; bad input exits with 2.",
+        "shown below), with the estimate of the run's memory and particle-steps; bad input exits with 2. "
+        "A disk that fills while the file is written exits with 1 and leaves no file.",
     )
     run.add_argument("-o", "--output", required=True, help="netCDF file to write (atomically)")
     run.add_argument(
@@ -81,7 +86,10 @@ def build_parser() -> argparse.ArgumentParser:
         "height_over_d, value, uncertainty (quantity: existence_density [1/d], mean_length [d], mean_height [d], "
         "mean_grain_velocity [u*], mean_hop_velocity [u*]; uncertainty > 0 required). "
         "Every candidate runs at the targets' Shields numbers with the same seeds; the "
-        "report (fit.json, report.md, misfit.png, residuals.png) goes to --output.",
+        "report (fit.json, report.md, misfit.png, residuals.png) goes to --output. The physics the fit runs "
+        "(grain, fluid, slope, bed) are printed before the first candidate: without --config they are the "
+        "engine's defaults ('saltation defaults'), which a warning says. Bad input exits with 2; a disk that "
+        "fills while the report is written exits with 1 and leaves none of the report's files.",
     )
     fit.add_argument("--targets", required=True, help="CSV of the measurements to fit")
     fit.add_argument("-o", "--output", required=True, help="folder for the report")
@@ -332,7 +340,7 @@ def cmd_run(args) -> int:
 def cmd_calibrate(args) -> int:
     from . import provenance
     from .calibration import calibrate, read_targets
-    from .output.calibration_report import write_report
+    from .output.calibration_report import fit_summary, physics_lines, trust_lines, write_report
 
     for name, value, low in (("seeds", args.seeds, 1), ("grid", args.grid, 2), ("jobs", args.jobs, 1)):
         if value < low:
@@ -344,6 +352,19 @@ def cmd_calibrate(args) -> int:
     output = Path(args.output)
     if output.exists() and not output.is_dir():
         raise ParameterError("output", f"'{output}' exists and is not a folder")
+    reference = reference_run(args)
+    defaulted = defaulted_physics(args)
+    if defaulted:  # loud even with --quiet: a fit of the wrong grain is no fit of the user's flume
+        print(
+            "WARNING: no --config given: the fit simulates the engine's default "
+            + ", ".join(f"{key} = {getattr(base, key)}" for key in defaulted)
+            + " ('saltation defaults'), not necessarily your flume's; give --config FILE (a YAML of parameters "
+            "or the study's config.yaml) or the options (--grain-diameter, --specific-gravity, --energy-slope, ...)",
+            file=sys.stderr,
+        )
+    if not args.quiet:
+        for line in physics_lines(base, targets):
+            print(line, file=sys.stderr)
 
     def progress(count, candidate, misfit, phase):
         if not args.quiet:
@@ -355,26 +376,66 @@ def cmd_calibrate(args) -> int:
 
     started = time.perf_counter()
     result = calibrate(base, targets, list(range(1, args.seeds + 1)), args.grid, args.jobs, progress)
-    write_report(
-        result,
-        output,
-        dict(
-            engine_version=provenance.engine_version(),
-            engine_source_hash=provenance.engine_source_hash(),
-            package_versions=provenance.package_versions(),
-            targets=str(args.targets),
-            parameters=base.to_dict(),
-        ),
+    fit_provenance = dict(
+        engine_version=provenance.engine_version(),
+        engine_source_hash=provenance.engine_source_hash(),
+        package_versions=provenance.package_versions(),
+        targets=str(args.targets),
+        parameters=base.to_dict(),
+        reference_run=reference,
     )
+    write_report(result, output, fit_provenance)
     for warning in result.warnings:  # loud even with --quiet: the fit may not be a calibration
         print(f"WARNING: {warning}", file=sys.stderr)
     if not args.quiet:
         print(
             f"{result.bed_model} bed: e = {result.e:.3f} ± {result.e_se:.3f}, f = {result.f:.3f} ± {result.f_se:.3f} "
-            f"(mean squared residual {result.misfit:.3g}, {result.evaluations} candidates, "
-            f"{time.perf_counter() - started:.0f} s) -> {output}"
+            f"(candidate {result.best_candidate}, the best of {result.evaluations}; mean squared residual "
+            f"{result.misfit:.3g}; {time.perf_counter() - started:.0f} s) -> {output}"
         )
+        for line in trust_lines(fit_summary(result, fit_provenance)):
+            print(f"  {line}")
     return 0
+
+
+# the physics that decide what a target means; the fit warns when they are the engine's defaults
+FITTED_PHYSICS_KEYS = (
+    "bed_model",
+    "grain_diameter",
+    "specific_gravity",
+    "energy_slope",
+    "kinematic_viscosity",
+    "fluid_density",
+    "roughness_over_d",
+)
+
+
+def defaulted_physics(args) -> list[str]:
+    """The fitted physics that neither a --config file nor an option gave (all of them: the defaults)."""
+    if args.config:
+        return []
+    return [key for key in FITTED_PHYSICS_KEYS if getattr(args, key, None) is None]
+
+
+def reference_run(args) -> dict:
+    """The run a candidate's run length is set against: the group stage of the study's runs when
+    --config is the study's config.yaml (its numerics), else of the engine's default run."""
+    if args.config:
+        loaded = yaml.safe_load(Path(args.config).read_text()) or {}
+        numerics = loaded.get("numerics", {}) if isinstance(loaded, dict) and is_study_config(loaded) else None
+        if isinstance(numerics, dict):
+            defaults = RunParameters()
+            return dict(
+                group_max_time=float(numerics.get("group_max_time", defaults.group_max_time)),
+                group_target_saltations=int(numerics.get("group_target_saltations", defaults.group_target_saltations)),
+                source=f"the study's runs ({args.config}, numerics)",
+            )
+    defaults = RunParameters()
+    return dict(
+        group_max_time=float(defaults.group_max_time),
+        group_target_saltations=int(defaults.group_target_saltations),
+        source="the engine's default run ('saltation defaults')",
+    )
 
 
 def cmd_compile(args) -> int:
@@ -413,6 +474,9 @@ def main(argv=None) -> int:
         option = f" (option {_option(err.name)})" if err.name in PARAMETER_DOCS else ""
         print(f"saltation: error: {err}{option}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except DiskFullError as err:  # what failed, where and what to do, in one line; no traceback
+        print(f"saltation {args.command}: error: {err.strerror}", file=sys.stderr)
+        return EXIT_RUN_FAILED
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 """The calibration of (e, f) (calibration.py, `saltation calibrate`): targets read and checked,
-known coefficients recovered from targets the engine made itself, the report written."""
+known coefficients recovered from targets the engine made itself, the best candidate reported, a
+misfit rejected, the report written (all of it or none)."""
 
 import importlib.util
 import json
@@ -313,3 +314,179 @@ def test_the_fit_of_a_deterministic_model_is_repeatable(monkeypatch):
     monkeypatch.setattr(calibration, "predictions", linear_model)
     runs = [calibrate(RunParameters.from_dict(QUICK), linear_targets(0.7, 0.3, 0.1), [1], 3) for _ in range(2)]
     assert (runs[0].e, runs[0].f, runs[0].e_se) == (runs[1].e, runs[1].f, runs[1].e_se)
+
+
+# --- the reported point, the fit's trust, the run length (issue 31) ----------------------------------
+SPIKE = (0.5167, 0.85)  # a grid point of a 4 x 4 grid (e 0.3-0.95, f 0.1-0.85) on f's upper bound
+LENGTH_OFFSET = 6.7  # sigma: how far off the length target is everywhere but at SPIKE
+
+
+def spiked_model(base, e, f, shields, seeds, jobs=1):
+    """Height and hop velocity linear in (e, f) with their optimum at (0.6, 0.5), and a length target
+    that only SPIKE meets (elsewhere LENGTH_OFFSET sigma short): the best candidate is a grid point on
+    f's upper bound, and the Gauss-Newton steps, led by the linear part, end elsewhere, higher."""
+    out = linear_model(base, e, f, shields, seeds)
+    for tau in shields:
+        exact = (round(e, 4), round(f, 4)) == SPIKE
+        out[tau] = dict(out[tau], mean_length=10.0 if exact else 10.0 - LENGTH_OFFSET)
+        if exact:
+            out[tau].update(linear_targets_values(0.6, 0.5))
+    return out
+
+
+def linear_targets_values(e, f):
+    model = linear_model(None, e, f, [0.1], [1])[0.1]
+    return {q: model[q] for q in ("mean_height", "mean_hop_velocity")}
+
+
+def spiked_targets():
+    return linear_targets(0.6, 0.5) + [Target("mean_length", 0.1, 10.0, 1.0)]
+
+
+def test_the_reported_point_is_the_best_candidate_evaluated_and_its_bound_flag_is_its_own(monkeypatch):
+    # arrange: an objective whose last Gauss-Newton point is not its best candidate
+    monkeypatch.setattr(calibration, "predictions", spiked_model)
+    # act
+    result = calibrate(RunParameters.from_dict(QUICK), spiked_targets(), [1], grid_points=4)
+    # assert: the case the test is about happened (the last step landed elsewhere, higher)
+    candidates = result.candidates
+    best = int(np.argmin(candidates[:, 2]))
+    assert tuple(result.last_step_point) != SPIKE
+    last = [k for k, (e, f, _) in enumerate(candidates) if (e, f) == tuple(round(v, 4) for v in result.last_step_point)]
+    assert candidates[last[0], 2] > candidates[best, 2]
+    # the reported point is the best evaluated, with its own misfit and its own bound flag
+    assert (result.e, result.f) == tuple(candidates[best, :2]) == SPIKE
+    assert result.misfit == pytest.approx(candidates[best, 2]) == pytest.approx(float(np.mean(result.residuals**2)))
+    assert result.best_candidate == best + 1
+    assert result.on_bound == {"bed_restitution_tangential": "", "bed_restitution_normal": "high"}
+    assert not result.calibrated
+    assert any("bed_restitution_normal = 0.850 ends on its high bound" in w for w in result.warnings)
+
+
+def test_a_fit_no_coefficients_can_make_is_reported_as_a_misfit_naming_the_worst_target(tmp_path, monkeypatch):
+    # arrange: the length target is LENGTH_OFFSET sigma off wherever the fit looks (no spike on the grid)
+    def model(base, e, f, shields, seeds, jobs=1):
+        out = linear_model(base, e, f, shields, seeds)
+        return {tau: dict(p, mean_length=10.0 - LENGTH_OFFSET) for tau, p in out.items()}
+
+    monkeypatch.setattr(calibration, "predictions", model)
+    targets = spiked_targets()
+    # act
+    result = calibrate(RunParameters.from_dict(QUICK), targets, [1], grid_points=3)
+    write_report(result, tmp_path, {"parameters": RunParameters.from_dict(QUICK).to_dict()})
+    # assert: the chi^2 test on n - 2 degrees of freedom rejects it, naming the length and its residual
+    fit = json.loads((tmp_path / "fit.json").read_text())
+    goodness = fit["goodness_of_fit"]
+    assert goodness["misfit"] is True and goodness["degrees_of_freedom"] == len(targets) - 2
+    assert goodness["p_value"] < calibration.MISFIT_SIGNIFICANCE
+    assert goodness["worst_target"]["quantity"] == "mean_length"
+    assert goodness["worst_target"]["residual"] == pytest.approx(-LENGTH_OFFSET)
+    assert fit["calibrated"] is False and any("misfit" in why for why in fit["not_a_calibration_because"])
+    report = (tmp_path / "report.md").read_text()
+    assert "no (e, f) fits these targets" in report
+    assert f"mean_length at tau* 0.1, is missed by {-LENGTH_OFFSET:+.1f} sigma" in report
+
+
+def test_a_fit_within_its_uncertainties_passes_the_chi2_test(monkeypatch):
+    monkeypatch.setattr(calibration, "predictions", linear_model)
+    result = calibrate(RunParameters.from_dict(QUICK), linear_targets(0.6, 0.5), [1], grid_points=3)
+    # two targets for two coefficients: no degree of freedom, so no test and no rejection
+    assert result.goodness.degrees_of_freedom == 0 and not result.goodness.misfit and result.calibrated
+
+
+def flagged_model(base, e, f, shields, seeds, jobs=1):
+    """The linear model with the run records the engine's predictions carry: 6 s group stages, the
+    second seed unconverged and short of its target."""
+    out = linear_model(base, e, f, shields, seeds)
+    for tau in shields:
+        out[tau]["runs"] = [
+            dict(
+                shields=tau,
+                seed=seed,
+                group_simulated_time=6.0,
+                saltations=900,
+                quality_flags=["short_of_target", "unconverged"] if seed == 2 else [],
+            )
+            for seed in seeds
+        ]
+    return out
+
+
+def test_the_report_sets_the_run_length_against_the_studys_and_records_every_candidates_flags(tmp_path, monkeypatch):
+    # arrange
+    monkeypatch.setattr(calibration, "predictions", flagged_model)
+    base = RunParameters.from_dict(dict(QUICK, group_max_time=6.0))
+    reference = dict(group_max_time=240.0, group_target_saltations=20000, source="the study's runs (config numerics)")
+    result = calibrate(base, linear_targets(0.6, 0.5), [1, 2], grid_points=3)
+    # act
+    write_report(result, tmp_path, {"parameters": base.to_dict(), "reference_run": reference})
+    # assert: per candidate its runs with their flags, and the length against the study's in the report
+    fit = json.loads((tmp_path / "fit.json").read_text())
+    assert len(fit["candidates_runs"]) == result.evaluations
+    assert all(len(c["runs"]) == 2 for c in fit["candidates_runs"])
+    length = fit["run_length"]
+    assert length["runs"] == 2 * result.evaluations and length["runs_flagged"] == result.evaluations
+    assert length["flag_counts"] == {"short_of_target": result.evaluations, "unconverged": result.evaluations}
+    assert length["reference"] == reference and length["group_max_time"] == 6.0
+    report = " ".join((tmp_path / "report.md").read_text().split())
+    assert "ran 6-6 s simulated" in report and "against 240 s (20000 saltations) of the study's runs" in report
+    assert f"{result.evaluations} of {2 * result.evaluations} candidate runs flagged" in report
+
+
+def test_the_residuals_figure_is_stamped_when_the_fit_is_not_a_calibration(monkeypatch):
+    import matplotlib.text
+
+    from saltation.output.calibration_report import residuals_figure
+
+    monkeypatch.setattr(calibration, "predictions", linear_model)
+    good = calibrate(RunParameters.from_dict(QUICK), linear_targets(0.6, 0.5), [1], grid_points=3)
+    on_bound = calibrate(RunParameters.from_dict(QUICK), linear_targets(1.2, 0.5), [1], grid_points=3)
+
+    def texts(result):
+        return " ".join(t.get_text() for t in residuals_figure(result).findobj(matplotlib.text.Text))
+
+    assert good.calibrated and "NOT a calibration" not in texts(good)
+    assert not on_bound.calibrated and "NOT a calibration: bed_restitution_tangential on its high bound" in texts(
+        on_bound
+    )
+
+
+def test_the_same_fit_writes_the_same_fit_json_bit_for_bit(tmp_path, monkeypatch):
+    monkeypatch.setattr(calibration, "predictions", flagged_model)
+    base = RunParameters.from_dict(QUICK)
+    for name in ("first", "second"):
+        result = calibrate(base, spiked_targets(), [1, 2], grid_points=3)
+        write_report(result, tmp_path / name, {"parameters": base.to_dict()})
+    assert (tmp_path / "first/fit.json").read_bytes() == (tmp_path / "second/fit.json").read_bytes()
+
+
+def test_a_full_disk_while_the_report_is_written_leaves_none_of_its_files(tmp_path, monkeypatch):
+    # arrange: an earlier report in the folder, and a "full disk" for the residuals figure only
+    from saltation.output.atomic import FAULT_ENOSPC, DiskFullError
+    from saltation.output.calibration_report import REPORT_FILES
+
+    monkeypatch.setattr(calibration, "predictions", linear_model)
+    result = calibrate(RunParameters.from_dict(QUICK), linear_targets(0.6, 0.5), [1], grid_points=3)
+    write_report(result, tmp_path / "fit", {})
+    (tmp_path / "fit" / "notes.txt").write_text("the user's own file")
+    monkeypatch.setenv(FAULT_ENOSPC, "*/residuals.png")
+    # act
+    with pytest.raises(DiskFullError) as raised:
+        write_report(result, tmp_path / "fit", {})
+    # assert: the error names the file that failed; no report file, new or old, and no temporary file
+    assert raised.value.path.name == "residuals.png"
+    assert sorted(p.name for p in (tmp_path / "fit").iterdir()) == ["notes.txt"]
+    assert not set(REPORT_FILES) & {p.name for p in (tmp_path / "fit").iterdir()}
+
+
+def test_the_engines_predictions_carry_each_runs_group_stage_length_and_flags():
+    # arrange: a group stage too short to converge
+    base = RunParameters.from_dict(
+        dict(QUICK, group_target_saltations=100000, group_max_time=0.5, domain_length_over_d=40)
+    )
+    # act
+    runs = calibration.predictions(base, 0.6, 0.5, [0.2], [3])[0.2]["runs"]
+    # assert: the stage stopped at its limit, and the run's flags say so as a run file's would
+    assert [run["seed"] for run in runs] == [3]
+    assert runs[0]["group_simulated_time"] == pytest.approx(0.5, abs=base.checkpoint_interval)
+    assert {"unconverged", "short_of_target"} <= set(runs[0]["quality_flags"])

@@ -1,6 +1,7 @@
 """The command line: a run writes its file and prints a summary; bad input names the parameter,
 exits with 2 and leaves no output."""
 
+import os
 import subprocess
 import sys
 
@@ -197,3 +198,112 @@ def test_no_parser_abbreviates_options():
     assert parser.allow_abbrev is False
     for name, sub in subparsers.choices.items():
         assert sub.allow_abbrev is False, name
+
+
+# --- issue 31 ----------------------------------------------------------------------------------
+FAULT_ENOSPC = "SALTATION_FAULT_ENOSPC"  # output/atomic.py's fault injection
+
+
+def test_run_on_a_full_disk_prints_one_line_exits_1_and_leaves_no_file(tmp_path):
+    # arrange: the write of the run's file fails as on a full disk
+    out = tmp_path / "full.nc"
+    env = dict(os.environ, **{FAULT_ENOSPC: str(out)})
+    # act
+    result = subprocess.run(
+        [sys.executable, "-m", "saltation.cli", "run", "--quiet", "-o", str(out), *QUICK],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
+    # assert: what (no space), where (the file and its folder), what to do, on one line; no traceback
+    assert result.returncode == 1, result.stderr
+    errors = [line for line in result.stderr.splitlines() if "error" in line]
+    assert len(errors) == 1 and errors[0].startswith("saltation run: error: no space left on the device to write")
+    assert str(out) in errors[0] and "Free some space and run the same command again" in errors[0]
+    assert "Traceback" not in result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def stub_predictions(base, e, f, shields, seeds, jobs=1):
+    """Height and hop velocity linear in (e, f): a fit without the engine."""
+    return {
+        tau: dict(mean_height=1.0 + 3.0 * e, mean_hop_velocity=4.0 + 5.0 * f + 2.0 * e, mean_length=float("nan"))
+        for tau in shields
+    }
+
+
+@pytest.fixture
+def stub_targets(tmp_path, monkeypatch):
+    from saltation import calibration
+
+    monkeypatch.setattr(calibration, "predictions", stub_predictions)
+    model = stub_predictions(None, 0.6, 0.5, [0.1], [1])[0.1]
+    path = tmp_path / "targets.csv"
+    path.write_text(
+        "quantity,shields,height_over_d,value,uncertainty\n"
+        + "".join(f"{q},0.1,,{model[q]},{0.01 * model[q]}\n" for q in ("mean_height", "mean_hop_velocity"))
+    )
+    return path
+
+
+def test_calibrate_on_a_full_disk_prints_one_line_exits_1_and_leaves_no_report(tmp_path, stub_targets, monkeypatch):
+    # arrange
+    out = tmp_path / "fit"
+    monkeypatch.setenv(FAULT_ENOSPC, "*/report.md")
+    # act
+    code = main(["calibrate", "--targets", str(stub_targets), "--grid", "2", "--seeds", "1", "--quiet", "-o", str(out)])
+    # assert
+    assert code == 1
+    assert not out.exists()
+
+
+def test_calibrate_on_a_full_disk_says_so_in_one_line(tmp_path, stub_targets, monkeypatch, capsys):
+    monkeypatch.setenv(FAULT_ENOSPC, "*/fit.json")
+    code = main(["calibrate", "--targets", str(stub_targets), "--grid", "2", "--quiet", "-o", str(tmp_path / "fit")])
+    errors = [line for line in capsys.readouterr().err.splitlines() if "error" in line]
+    assert code == 1 and len(errors) == 1
+    assert errors[0].startswith("saltation calibrate: error: no space left on the device to write")
+    assert "fit.json" in errors[0]
+
+
+def test_calibrate_without_config_prints_its_physics_and_warns_they_are_the_defaults(tmp_path, stub_targets, capsys):
+    # act
+    code = main(["calibrate", "--targets", str(stub_targets), "--grid", "2", "--seeds", "1", "-o", str(tmp_path / "f")])
+    err = capsys.readouterr().err
+    # assert: the warning, then the physics (grain, s, slope, viscosity, density, bed, tau*) before any candidate
+    assert code == 0
+    from saltation import RunParameters
+
+    defaults = RunParameters()
+    warning = next(line for line in err.splitlines() if line.startswith("WARNING: no --config given"))
+    assert f"grain_diameter = {defaults.grain_diameter}" in warning
+    assert f"specific_gravity = {defaults.specific_gravity}" in warning
+    assert f"energy_slope = {defaults.energy_slope}" in warning
+    physics = err.index("physics of the fit:")
+    assert physics < err.index("[grid] candidate 1")
+    line = err[physics:].splitlines()[0]
+    for text in (
+        f"bed {defaults.bed_model}",
+        f"grain diameter {defaults.grain_diameter:g} m",
+        f"specific gravity {defaults.specific_gravity:g}",
+        f"energy slope {defaults.energy_slope:g}",
+        f"kinematic viscosity {defaults.kinematic_viscosity:g}",
+        f"fluid density {defaults.fluid_density:g}",
+    ):
+        assert text in line, text
+    assert "Shields number 0.1 (2 target(s)): u* =" in err
+
+
+def test_calibrate_with_a_config_prints_its_physics_and_does_not_warn(tmp_path, stub_targets, capsys):
+    config = tmp_path / "flume.yaml"
+    config.write_text("grain_diameter: 0.002\nspecific_gravity: 2.65\nenergy_slope: 0.005\n")
+    code = main(
+        ["calibrate", "--targets", str(stub_targets), "--config", str(config), "--grid", "2", "-o", str(tmp_path / "f")]
+    )
+    captured = capsys.readouterr()
+    assert code == 0
+    assert "no --config given" not in captured.err
+    assert "grain diameter 0.002 m, specific gravity 2.65, energy slope 0.005" in captured.err
+    # the trust lines follow the result on stdout: the verdict, the chi^2 test, the run length
+    assert "candidate" in captured.out and "goodness of fit: chi^2" in captured.out

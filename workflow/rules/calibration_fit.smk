@@ -1,6 +1,6 @@
 # Fits of the bed restitution (e, f) to measured targets (`saltation calibrate` as a Snakemake target):
 #   snakemake -j2 calibration_fits                       # every fit of config key calibration_fits
-# One job per fit; its report (fit.json, report.md, misfit.png, residuals.png) goes to
+# One job per fit; its report (fit.json, report.md, misfit.png, residuals.png, identifiability.png) goes to
 # <results>/calibration_fits/<name>/. Not part of `all`: a fit runs many simulations. A study that
 # names a coefficients file (config key calibration_fits.coefficients, the extended variant's
 # workflow/variants/extended_coefficients.json, committed) takes its beds' (e, f) from it, and
@@ -22,6 +22,12 @@ rule calibration_fit:
         seeds=lambda w: int(config["calibration_fits"]["seeds"]),
         grid=lambda w: int(config["calibration_fits"]["grid"]),
         engine=ENGINE_HASH,
+        # the run the candidates' (shorter) group stages are set against in the report: the study's
+        reference_run=lambda w: dict(
+            group_max_time=float(config["numerics"]["group_max_time"]),
+            group_target_saltations=int(config["numerics"]["group_target_saltations"]),
+            source="the study's runs (config numerics)",
+        ),
     log:
         f"{RESULTS}/logs/calibration_fits/{{fit}}.log",
     threads: 2

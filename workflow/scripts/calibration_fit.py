@@ -7,7 +7,7 @@ from pathlib import Path
 import studylib
 from saltation import RunParameters
 from saltation.calibration import calibrate, check_out_of_sample, read_target_files
-from saltation.output.calibration_report import write_report
+from saltation.output.calibration_report import fit_summary, physics_lines, trust_lines, write_report
 
 logger = logging.getLogger(__name__)
 
@@ -22,6 +22,8 @@ def main(snakemake):
     paths = as_paths(snakemake.input.targets)
     targets = read_target_files(paths)
     seeds = list(range(1, snakemake.params.seeds + 1))
+    for line in physics_lines(base, targets):
+        logger.info(line)
 
     def progress(count, candidate, misfit, phase):
         logger.info(
@@ -33,22 +35,24 @@ def main(snakemake):
     checks = as_paths(snakemake.input.check)
     held_out = read_target_files(checks) if checks else []
     out_of_sample = check_out_of_sample(base, result, held_out, seeds, snakemake.threads) if held_out else []
-    write_report(
-        result,
-        Path(snakemake.output.fit).parent,
-        dict(
-            engine_source_hash=snakemake.params.engine,
-            targets=[str(path) for path in paths],
-            check=checks,
-            seeds=seeds,
-            parameters=base.to_dict(),
-            package_versions=studylib.package_versions(),
-        ),
-        out_of_sample,
+    provenance = dict(
+        engine_source_hash=snakemake.params.engine,
+        targets=[str(path) for path in paths],
+        check=checks,
+        seeds=seeds,
+        parameters=base.to_dict(),
+        package_versions=studylib.package_versions(),
+        reference_run=dict(snakemake.params.reference_run),
     )
+    write_report(result, Path(snakemake.output.fit).parent, provenance, out_of_sample)
     for warning in result.warnings:
         logger.warning(warning)
-    logger.info(f"{result.bed_model}: e = {result.e:.3f} ± {result.e_se:.3f}, f = {result.f:.3f} ± {result.f_se:.3f}")
+    logger.info(
+        f"{result.bed_model}: e = {result.e:.3f} ± {result.e_se:.3f}, f = {result.f:.3f} ± {result.f_se:.3f} "
+        f"(candidate {result.best_candidate}, the best of {result.evaluations})"
+    )
+    for line in trust_lines(fit_summary(result, provenance)):
+        logger.info(line)
 
 
 if __name__ == "__main__":

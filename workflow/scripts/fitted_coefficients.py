@@ -3,9 +3,10 @@ file in the repository, written by the rule calibration_coefficients from the fi
 common.smk at parse time for the (e, f) of each bed it holds.
 
 Per bed it records the fitted values with their 95 % half widths, bounds and flags (on a bound, not
-identified), and the inputs of the fit that made them (its settings, the SHA-256 of every target file,
-the engine's source hash): a fit with the same inputs gives the same coefficients (common random numbers),
-so a file whose inputs differ from today's is stale, and the workflow says so on every run.
+identified, rejected by the fit's chi^2 test), and the inputs of the fit that made them (its settings,
+the SHA-256 of every target file, the engine's source hash): a fit with the same inputs gives the same
+coefficients (common random numbers), so a file whose inputs differ from today's is stale, and the
+workflow says so on every run.
 """
 
 import hashlib
@@ -62,6 +63,19 @@ def flags_of(bed_model: str, entry: dict) -> list[str]:
     return out
 
 
+def misfit_flags(bed_model: str, fit: dict) -> list[str]:
+    """The warning for a fit its chi^2 test rejects (fit.json's goodness_of_fit; older files have none)."""
+    goodness = fit.get("goodness_of_fit") or {}
+    if not goodness.get("misfit"):
+        return []
+    worst = goodness["worst_target"]
+    return [
+        f"{bed_model} bed: no (e, f) fits its targets (chi^2 = {goodness['chi2']:.3g} on "
+        f"{goodness['degrees_of_freedom']} degrees of freedom, p = {goodness['p_value']:.2g}); the worst, "
+        f"{worst['quantity']} at tau* {worst['shields']:g}, is missed by {worst['residual']:+.1f} sigma"
+    ]
+
+
 def bed_entry(fit: dict, inputs: dict) -> dict:
     """One bed's entry from its fit.json (output/calibration_report.fit_summary) and the fit's inputs."""
     provenance = fit.get("provenance", {})
@@ -78,7 +92,7 @@ def bed_entry(fit: dict, inputs: dict) -> dict:
     for name in COEFFICIENTS:
         entry[name] = {key: fit["coefficients"][name][key] for key in KEPT}
     entry["calibrated"] = bool(fit["calibrated"])
-    entry["flags"] = flags_of(inputs["bed_model"], entry)
+    entry["flags"] = flags_of(inputs["bed_model"], entry) + misfit_flags(inputs["bed_model"], fit)
     entry["mean_squared_residual"] = fit["mean_squared_residual"]
     entry["inputs"] = inputs
     return entry
