@@ -64,3 +64,21 @@ def check_files(record: Mapping, locate: Callable[[str], Path]) -> list[dict]:
             assert sorted(v["name"] for v in listed) == sorted(nc.variables), entry["path"]
         assert entry["variables"], entry["path"]
     return datasets
+
+
+def check_describes_flume(record: Mapping, config: Mapping) -> None:
+    """The title and abstract state the study's own flume and design (``config``, its resolved
+    config): grain diameter, specific gravity, slope, viscosity, fluid density, each bed model's
+    (e, f), the Shields numbers, the seeds and the model variant."""
+    physics, mixed = config["physics"], config["mixed_flow"]
+    title = record["titles"][0]["title"]
+    (abstract,) = [d["description"] for d in record["descriptions"] if d["descriptionType"] == "Abstract"]
+    assert f"{physics['grain_diameter'] * 1e3:g} mm" in title, title
+    for number in (physics["specific_gravity"], physics["energy_slope"]):
+        assert f"{number:g}" in title, (title, number)
+    assert config["validation"]["label"] in title and config["validation"]["label"] in abstract
+    for number in (physics["kinematic_viscosity"], mixed["fluid_density"], *config["sweep"]["shields"]):
+        assert f"{float(number):g}" in abstract, number
+    for values in config["bed_models"].values():
+        assert f"({values['bed_restitution_tangential']:g}, {values['bed_restitution_normal']:g})" in abstract
+    assert f"seeds 1-{config['sweep']['seeds']}" in abstract or config["sweep"]["seeds"] == 1

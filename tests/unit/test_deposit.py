@@ -10,12 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-from deposit_checks import check_datacite_fields, check_files
+import yaml
+from deposit_checks import check_datacite_fields, check_describes_flume, check_files
 
 from saltation.output import metadata
 from saltation.output.netcdf import write_netcdf
 
-SCRIPTS = Path(__file__).resolve().parents[2] / "workflow" / "scripts"
+REPO = Path(__file__).resolve().parents[2]
+SCRIPTS = REPO / "workflow" / "scripts"
 sys.path.insert(0, str(SCRIPTS))
 
 import deposit  # noqa: E402
@@ -26,6 +28,20 @@ PROVENANCE = {
     "package_versions": {"saltation": "0.1.0", "numpy": "2.0.0", "snakemake": "9.0.0"},
     "platform": "Linux-test",
 }
+# The study's config: the paper's, with a user's own flume over it (docs/examples/flume_2mm.yaml).
+PAPER = yaml.safe_load((REPO / "config.yaml").read_text())
+USER_FLUME = yaml.safe_load((REPO / "docs" / "examples" / "flume_2mm.yaml").read_text())
+
+
+def merged(base, over):
+    """``over`` merged into ``base`` as Snakemake merges a --configfile: mappings merge, the rest replaces."""
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = merged(base[key], value) if isinstance(value, dict) and isinstance(base.get(key), dict) else value
+    return out
+
+
+CONFIG = merged(PAPER, USER_FLUME)
 FILLED = {
     "creator_name": "Doe, Jane",
     "creator_type": "person",
@@ -79,7 +95,9 @@ def test_the_record_has_the_datacite_fields_and_every_variable_of_its_file(tmp_p
     files = {"datasets/tiny.nc": nc, "claims.json": claims}
 
     # act
-    record = deposit.datacite(FILLED, PROVENANCE, files, name="tiny-study", packed_at="2026-12-14T13:00:00+00:00")
+    record = deposit.datacite(
+        FILLED, PROVENANCE, files, name="tiny-study", config=CONFIG, packed_at="2026-12-14T13:00:00+00:00"
+    )
 
     # assert
     check_datacite_fields(record)
@@ -101,7 +119,9 @@ def test_the_record_has_the_datacite_fields_and_every_variable_of_its_file(tmp_p
 def test_the_record_takes_who_and_which_licence_from_the_config_and_the_version_from_provenance(tmp_path):
     nc = tiny_dataset(tmp_path / "tiny.nc")
 
-    record = deposit.datacite(FILLED, PROVENANCE, {"datasets/tiny.nc": nc}, name="tiny-study", packed_at="2026-12-14")
+    record = deposit.datacite(
+        FILLED, PROVENANCE, {"datasets/tiny.nc": nc}, name="tiny-study", config=CONFIG, packed_at="2026-12-14"
+    )
 
     assert record["creators"] == [
         {"name": "Doe, Jane", "nameType": "Personal", "affiliation": [{"name": "A University"}]}
@@ -133,7 +153,7 @@ def test_the_record_takes_who_and_which_licence_from_the_config_and_the_version_
 def test_without_a_config_every_party_and_the_licence_are_placeholders(tmp_path):
     nc = tiny_dataset(tmp_path / "tiny.nc")
 
-    record = deposit.datacite(None, PROVENANCE, {"datasets/tiny.nc": nc}, name="tiny-study")
+    record = deposit.datacite(None, PROVENANCE, {"datasets/tiny.nc": nc}, name="tiny-study", config=CONFIG)
 
     found = set(deposit.placeholders(record))
     for where in ("creators[0].name", "contributors[0].name", "publisher.name", "rightsList[0].rights"):
@@ -154,3 +174,86 @@ def test_the_paper_is_the_one_the_netcdf_files_reference():
     references = metadata.FIXED_ATTRIBUTES["references"]
     assert deposit.PAPER["title"] in references
     assert all(author in references for author in deposit.PAPER["authors"])
+
+
+# --- the study's flume in the title and abstract ------------------------------------------------------
+def physics_dataset(path: Path, config, **changed) -> Path:
+    """A tiny dataset with the physics_* attributes of a study made with ``config`` (``changed`` apart)."""
+    tiny_dataset(path)
+    physics = {f"physics_{k}": config["physics"][k] for k in ("grain_diameter", "specific_gravity", "energy_slope")}
+    irregular = config["bed_models"]["irregular"]
+    physics.update(
+        physics_fluid_density=config["mixed_flow"]["fluid_density"],
+        physics_model_options="paper",
+        physics_bed_restitution_tangential_irregular=irregular["bed_restitution_tangential"],
+        physics_bed_restitution_normal_irregular=irregular["bed_restitution_normal"],
+    )
+    physics.update({f"physics_{k}": v for k, v in changed.items()})
+    with xr.open_dataset(path) as ds:
+        ds = ds.load()
+    ds.attrs.update(physics)
+    write_netcdf(ds, path)
+    return path
+
+
+def descriptions(record, kind):
+    return [d["description"] for d in record["descriptions"] if d["descriptionType"] == kind]
+
+
+def test_the_title_and_abstract_describe_the_studys_own_flume(tmp_path):
+    nc = physics_dataset(tmp_path / "tiny.nc", CONFIG)
+
+    record = deposit.datacite(FILLED, PROVENANCE, {"datasets/tiny.nc": nc}, name="flume-2mm-study", config=CONFIG)
+
+    phys = CONFIG["physics"]
+    title = record["titles"][0]["title"]
+    (abstract,) = descriptions(record, "Abstract")
+    shields = [float(t) for t in CONFIG["sweep"]["shields"]]
+    assert f"{phys['grain_diameter'] * 1e3:g} mm grains" in title
+    assert f"specific gravity {phys['specific_gravity']:g}" in title and f"slope {phys['energy_slope']:g}" in title
+    assert f"Shields numbers {min(shields):g}-{max(shields):g}" in title
+    assert CONFIG["validation"]["label"] in title and CONFIG["archive"]["name"] in title
+    assert f"kinematic viscosity {phys['kinematic_viscosity']:g} m2 s-1" in abstract
+    assert f"density {CONFIG['mixed_flow']['fluid_density']:g} kg m-3" in abstract
+    assert "Shields numbers " + ", ".join(f"{t:g}" for t in shields) in abstract
+    assert f"seeds 1-{CONFIG['sweep']['seeds']} per bed model" in abstract
+    assert f"Two-way coupled (mixed flow; grain count {CONFIG['mixed_flow']['coupling_closure']}" in abstract
+    for bed, values in CONFIG["bed_models"].items():
+        pair = f"({values['bed_restitution_tangential']:g}, {values['bed_restitution_normal']:g})"
+        assert f"{deposit.BED_NAMES[bed]} {pair}" in abstract, bed
+    assert "options beyond the paper: none" in abstract
+    # ... the paper's flume is not the user's: its title differs
+    assert deposit.study_title(PAPER) != title and f"{PAPER['physics']['grain_diameter'] * 1e3:g} mm" in (
+        deposit.study_title(PAPER)
+    )
+    (entry,) = record["files"]
+    assert entry["physics"]["physics_grain_diameter"] == phys["grain_diameter"]  # each file's own, listed
+    check_datacite_fields(record)
+    check_describes_flume(record, CONFIG)
+
+
+def test_an_extended_study_names_its_options_beyond_the_paper():
+    extended = merged(PAPER, yaml.safe_load((REPO / "workflow" / "variants" / "extended.yaml").read_text()))
+
+    abstract = deposit.study_abstract(extended)
+
+    assert f"model variant {extended['validation']['label']}" in abstract
+    assert f"options beyond the paper: {deposit.model_options(extended)}" in abstract
+    assert deposit.model_options(extended) != "paper"
+
+
+@pytest.mark.parametrize(
+    ("changed", "named"),
+    [
+        ({"grain_diameter": 0.005}, "physics_grain_diameter"),
+        ({"model_options": "lift"}, "physics_model_options"),
+        ({"bed_restitution_tangential_irregular": 0.9}, "the irregular bed's (e, f)"),
+    ],
+)
+def test_a_dataset_made_with_other_physics_than_the_config_is_refused(tmp_path, changed, named):
+    nc = physics_dataset(tmp_path / "tiny.nc", CONFIG, **changed)
+
+    with pytest.raises(deposit.StudyMismatch) as err:
+        deposit.datacite(FILLED, PROVENANCE, {"datasets/tiny.nc": nc}, name="flume-2mm-study", config=CONFIG)
+
+    assert named in str(err.value) and "datasets/tiny.nc" in str(err.value)

@@ -847,3 +847,148 @@ def test_the_validation_dataset_holds_the_coupled_grain_velocity_transport_and_f
     out = SimpleNamespace(png=str(tmp_path / "f.png"), pdf=str(tmp_path / "f.pdf"))
     fig_validation.main(SimpleNamespace(input=[str(path)], output=out, params=SimpleNamespace(figure={"dpi": 50})))
     assert Path(out.png).stat().st_size > 0 and Path(out.pdf).stat().st_size > 0
+
+
+# --- the physics every dataset records (studylib.with_provenance) -------------------------------------
+class Params(dict):
+    """Snakemake's params: a mapping whose entries are attributes too."""
+
+    __getattr__ = dict.__getitem__
+
+
+class Inputs(list):
+    """Snakemake's input: the list of every file, a named input as an attribute."""
+
+
+FLUME = {
+    "grain_diameter": 0.002,
+    "specific_gravity": 2.65,
+    "energy_slope": 0.005,
+    "kinematic_viscosity": 1.2e-6,
+    "fluid_density": 1010.0,
+}
+
+
+def run_file(path, bed, **overrides):
+    """A netCDF file with what the physics are read from: a run's parameters_json."""
+    from saltation.parameters import RunParameters
+
+    values = dict(FLUME, bed_model=bed, shields=0.3, seed=1, dt=1.0e-4, **overrides)
+    params = RunParameters.from_dict(values).to_dict()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    studylib.write_dataset(xr.Dataset(attrs={"parameters_json": json.dumps(params)}), str(path))
+    return str(path)
+
+
+def job(tmp_path, inputs, compared=()):
+    named = Inputs([*inputs, *compared])
+    named.compared = list(compared)
+    return SimpleNamespace(
+        input=named,
+        output=[str(tmp_path / "datasets" / "out.nc")],
+        rule="a_rule",
+        params=Params(layout={"seeds": [1]}, metadata=None),
+    )
+
+
+def test_every_dataset_records_the_physics_of_the_runs_it_was_made_from(tmp_path):
+    # arrange: clear-water and coupled runs of two beds, one with its own (e, f), and another study's
+    # dataset compared with this one, made with another grain
+    runs = [
+        run_file(tmp_path / "sweep-regular.nc", "regular"),
+        run_file(tmp_path / "mixed-regular.nc", "regular", mixed_flow=True),
+        run_file(tmp_path / "sweep-irregular.nc", "irregular", bed_restitution_tangential=0.6),
+    ]
+    other = xr.Dataset(attrs={"physics_grain_diameter": 0.009, "physics_specific_gravity": 1.5})
+    compared = str(tmp_path / "other" / "saltation_statistics.nc")
+    Path(compared).parent.mkdir()
+    studylib.write_dataset(other, compared)
+    snakemake = job(tmp_path, runs, compared=[compared])
+    # act
+    made = studylib.with_provenance(xr.Dataset(), snakemake, "a title", "a summary")
+    # assert: the flume of the runs (not of the compared study), the flows and each bed's (e, f)
+    from saltation.parameters import TABLE2_RESTITUTION
+
+    attrs = made.attrs
+    for name, value in FLUME.items():
+        assert attrs[f"physics_{name}"] == value, name
+    with xr.open_dataset(runs[0]) as run:
+        recorded = json.loads(run.attrs["parameters_json"])
+    assert attrs["physics_gravity"] == recorded["gravity"]  # the default, recorded all the same
+    assert attrs["physics_flow"] == "clear water; two-way coupled (mixed flow)"
+    assert attrs["physics_model_options"] == "paper"
+    regular_e, regular_f = TABLE2_RESTITUTION["regular"]
+    assert (attrs["physics_bed_restitution_tangential_regular"], attrs["physics_bed_restitution_normal_regular"]) == (
+        regular_e,
+        regular_f,
+    )
+    assert attrs["physics_bed_restitution_tangential_irregular"] == 0.6
+    assert "physics_bed_restitution_tangential_temporarily_set" not in attrs  # no run of it
+    assert "physics_grain_diameter m" in attrs["physics_units"]
+
+
+def test_a_dataset_made_from_a_dataset_carries_its_physics_on_and_calibration_cases_keep_every_pair(tmp_path):
+    # arrange: a dataset of two calibration cases of one bed, then one made from it and a coupled run
+    cases = [
+        run_file(tmp_path / "calib-a.nc", "irregular", bed_restitution_tangential=0.55),
+        run_file(tmp_path / "calib-b.nc", "irregular", bed_restitution_tangential=0.7),
+    ]
+    first = studylib.with_provenance(xr.Dataset(), job(tmp_path, cases), "first", "made from runs")
+    path = tmp_path / "datasets" / "first.nc"
+    studylib.write_dataset(first, str(path))
+    coupled = run_file(tmp_path / "mixed.nc", "irregular", mixed_flow=True, bed_restitution_tangential=0.55)
+    # act
+    second = studylib.with_provenance(xr.Dataset(), job(tmp_path, [str(path), coupled]), "second", "from both")
+    # assert
+    np.testing.assert_array_equal(first.attrs["physics_bed_restitution_tangential_irregular"], [0.55, 0.7])
+    for attrs in (first.attrs, second.attrs):
+        assert attrs["physics_grain_diameter"] == FLUME["grain_diameter"]
+    np.testing.assert_array_equal(second.attrs["physics_bed_restitution_tangential_irregular"], [0.55, 0.7])
+    assert second.attrs["physics_flow"] == "clear water; two-way coupled (mixed flow)"
+
+
+def test_inputs_of_two_flumes_are_refused_naming_the_parameter_and_both_files(tmp_path):
+    runs = [
+        run_file(tmp_path / "a.nc", "regular"),
+        run_file(tmp_path / "b.nc", "regular", energy_slope=0.004),
+    ]
+
+    with pytest.raises(studylib.PhysicsMismatch) as err:
+        studylib.with_provenance(xr.Dataset(), job(tmp_path, runs), "a title", "a summary")
+
+    said = str(err.value)
+    assert "physics_energy_slope" in said and "a.nc" in said and "b.nc" in said
+
+
+def test_a_dataset_built_without_runs_keeps_the_physics_it_states_itself(tmp_path):
+    # the bed-elevation dataset: the engine builds beds of the configured grain, no fluid moves them
+    ds = xr.Dataset(attrs={"physics_grain_diameter": FLUME["grain_diameter"]})
+
+    made = studylib.with_provenance(ds, job(tmp_path, []), "beds", "no runs")
+
+    assert made.attrs["physics_grain_diameter"] == FLUME["grain_diameter"]
+    assert not any(k.startswith("physics_") for k in made.attrs if k not in ("physics_grain_diameter", "physics_units"))
+
+
+# --- the corner stamp of every figure --------------------------------------------------------------------
+def test_the_figure_stamp_names_the_study_and_its_flume_not_only_the_model_variant():
+    flume = yaml_load(REPO / "docs" / "examples" / "flume_2mm.yaml")
+    paper = yaml_load(REPO / "config.yaml")
+    study = {
+        "name": flume["archive"]["name"],
+        **{k: flume["physics"][k] for k in ("grain_diameter", "specific_gravity", "energy_slope")},
+        "variant": paper["validation"]["label"],  # the example keeps the paper's model
+    }
+
+    stamp = studylib.study_stamp(study)
+
+    assert stamp.startswith(f"{flume['archive']['name']}: d = {flume['physics']['grain_diameter'] * 1e3:g} mm")
+    assert f"s = {flume['physics']['specific_gravity']:g}" in stamp
+    assert f"slope {flume['physics']['energy_slope']:g}" in stamp
+    assert f"model variant: {paper['validation']['label']}" in stamp
+
+
+def yaml_load(path):
+    import yaml
+
+    return yaml.safe_load(Path(path).read_text())

@@ -174,6 +174,8 @@ def bed_elevation(bed, analysis, grain_heights=bed_grain_heights):
     ds.attrs["measure"] = measure
     ds.attrs["bed_height_reading"] = reading
     ds.attrs["grain_diameter"] = d
+    # the physics of the bed's geometry: the grain only (no fluid moves it); studylib.physics_attrs
+    ds.attrs[studylib.PHYSICS + "grain_diameter"] = d
     return ds
 
 

@@ -19,6 +19,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import yaml
+
 import deposit
 import studylib
 from saltation.output.metadata import stamp_project
@@ -28,6 +30,7 @@ logger = logging.getLogger(__name__)
 
 
 DATACITE = "datacite.json"
+RESOLVED_CONFIG = "config.resolved.yaml"
 
 
 def main(snakemake):
@@ -43,7 +46,11 @@ def main(snakemake):
             for path in files
         }
         provenance = json.loads((results / "provenance.json").read_text())
-        record = deposit.datacite(snakemake.params.metadata, provenance, packed, name=name, packed_at=now)
+        # the flume and design the record describes: the config as the study used it (an input of the rule)
+        config = yaml.safe_load((results / RESOLVED_CONFIG).read_text())
+        record = deposit.datacite(
+            snakemake.params.metadata, provenance, packed, name=name, config=config, packed_at=now
+        )
         missing = deposit.placeholders(record)
         if missing:
             logger.warning(f"{DATACITE}: {len(missing)} placeholder value(s) left to fill: {', '.join(missing)}")

@@ -4,6 +4,11 @@ describe a deposit by these properties) made from what the study knows:
 
 * who made the data, the publisher and the licence: the config's ``metadata:`` section (the same
   values as the netCDF files' ACDD attributes, saltation.output.metadata);
+* the title and abstract: the study's flume and design from the resolved config (config.resolved.yaml):
+  grain diameter, specific gravity, energy slope, viscosity, fluid density, each bed model's (e, f),
+  Shields numbers, seeds, clear water and coupled flow, the model variant; held against the
+  ``physics_*`` attributes of every netCDF file (studylib.physics_attrs: what the runs were made with)
+  and refused (StudyMismatch) where they differ;
 * the version: the package version and the ``git describe`` that provenance.json records;
 * the keywords: the ACDD ``keywords`` of every netCDF file (``metadata.FIXED_ATTRIBUTES``);
 * every file of the archive (path, format, size, SHA-256) and, for each netCDF file, its title and
@@ -34,10 +39,7 @@ SCHEMA_VERSION = "http://datacite.org/schema/kernel-4"  # the 4.x namespace; the
 RESOURCE_TYPE = "Numerical simulation results: netCDF datasets, figures, claims report"
 PLACEHOLDER = "PLACEHOLDER"
 
-TITLE = (
-    "Simulated bedload saltation over three bed models (temporarily set, regular, irregular): "
-    "datasets, figures and the paper's claims evaluated"
-)
+# What every study's abstract says after its flume (study_abstract).
 ABSTRACT = (
     "Results of the saltation study pipeline, a numerical reproduction and extension of Gotoh, Watanabe, "
     "Tsujimoto & Nakagawa, 'Effect of the geometric arrangement of bed material on bedload motion'. "
@@ -112,6 +114,143 @@ FORMATS = {  # media types by file suffix
     ".txt": "text/plain",
 }
 SPDX_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9.+-]*")
+BED_NAMES = {"temporarily_set": "temporarily set", "regular": "regular", "irregular": "irregular"}
+PHYSICS = "physics_"  # the prefix of the physics attributes of the netCDF files (studylib.physics_attrs)
+# physics_<name> -> the config section that sets it for the study's runs
+PHYSICS_SECTIONS = {
+    "fluid_density": "mixed_flow",
+    "turbulence": "extensions",
+    "lift_coefficient": "extensions",
+    "wet_restitution_coefficient": "extensions",
+}
+
+
+class StudyMismatch(ValueError):
+    """A netCDF file of the archive was made with other physics than the resolved config describes."""
+
+
+# --- the study's flume: title and abstract ------------------------------------------------------------
+def _num(value) -> str:
+    """A number as the config gives it; a selection word (calibration.shields: auto, which the study
+    resolves before it writes config.resolved.yaml) as it is."""
+    return value if isinstance(value, str) else f"{float(value):g}"
+
+
+def _coefficients(entry: Mapping, bed: str) -> tuple[float, float]:
+    """(e, f) of a bed_models entry or calibration case; one left out is the bed model's Table-2 value,
+    as the engine reads it."""
+    from saltation.parameters import TABLE2_RESTITUTION
+
+    keys = ("bed_restitution_tangential", "bed_restitution_normal")
+    return tuple(float(TABLE2_RESTITUTION[bed][i] if entry.get(k) is None else entry[k]) for i, k in enumerate(keys))
+
+
+def _pair(entry: Mapping, bed: str) -> str:
+    e, f = _coefficients(entry, bed)
+    return f"({_num(e)}, {_num(f)})"
+
+
+def _seeds(count) -> str:
+    return "seed 1" if int(count) == 1 else f"seeds 1-{int(count)}"
+
+
+def _beds(config: Mapping) -> list[str]:
+    # in the order of the paper and the datasets (config.resolved.yaml sorts its keys)
+    return [bed for bed in BED_NAMES if bed in config["bed_models"]]
+
+
+def model_options(config: Mapping) -> str:
+    """The options beyond the paper the study switches on, as the run files' physics_model_options."""
+    from saltation.warmup import options_in_use, options_label
+
+    return options_label(options_in_use({**config["physics"], **config["extensions"]}))
+
+
+def study_title(config: Mapping) -> str:
+    """The deposit's title: the flume (grain, specific gravity, slope), the bed models, the Shields
+    numbers, the flows and the model variant of the study."""
+    phys, shields = config["physics"], [float(t) for t in config["sweep"]["shields"]]
+    span = _num(shields[0]) if len(shields) == 1 else f"{_num(min(shields))}-{_num(max(shields))}"
+    beds = ", ".join(BED_NAMES[b] for b in _beds(config))
+    return (
+        f"Simulated bedload saltation of {_num(phys['grain_diameter'] * 1e3)} mm grains "
+        f"(specific gravity {_num(phys['specific_gravity'])}) in a flume of energy slope "
+        f"{_num(phys['energy_slope'])} over {beds} beds at Shields numbers {span}, clear water and "
+        f"two-way coupled ({config['validation']['label']} model variant, study {config['archive']['name']})"
+    )
+
+
+def study_abstract(config: Mapping) -> str:
+    """The deposit's abstract: the study's flume and design, every number the runs were made with
+    that a reader needs to place the data, then what the archive holds."""
+    phys, mixed, calib = config["physics"], config["mixed_flow"], config["calibration"]
+    options = model_options(config)
+    beds = "; ".join(f"{BED_NAMES[b]} {_pair(config['bed_models'][b], b)}" for b in _beds(config))
+    cases = "; ".join(f"{BED_NAMES[c['bed_model']]} {_pair(c, c['bed_model'])}" for c in calib["cases"])
+    shields = ", ".join(_num(t) for t in config["sweep"]["shields"])
+    return (
+        f"Study {config['archive']['name']}, model variant {config['validation']['label']} (options beyond the "
+        f"paper: {'none' if options == 'paper' else options}). The flume: grains of diameter "
+        f"{_num(phys['grain_diameter'] * 1e3)} mm and specific gravity {_num(phys['specific_gravity'])} in a fluid "
+        f"of kinematic viscosity {_num(phys['kinematic_viscosity'])} m2 s-1 and density "
+        f"{_num(mixed['fluid_density'])} kg m-3, energy slope {_num(phys['energy_slope'])}, gravity "
+        f"{_num(phys['gravity'])} m s-2. Bed models with their restitution coefficients (e tangential, f normal): "
+        f"{beds}. Clear water: Shields numbers {shields}, {_seeds(config['sweep']['seeds'])} per bed model and "
+        f"Shields number. Two-way coupled (mixed flow; grain count {mixed['coupling_closure']}, fluid closure "
+        f"{mixed['fluid_closure']}): the same Shields numbers, {_seeds(mixed['seeds'])}. Calibration cases "
+        f"(Figs. 7-8) at Shields number {_num(calib['shields'])}, {_seeds(calib['seeds'])}: {cases}. " + ABSTRACT
+    )
+
+
+def check_physics(config: Mapping, datasets: list[dict]) -> None:
+    """Raise StudyMismatch where a netCDF file's physics (its ``physics`` entry) is not the config's:
+    the record would describe another flume than its data."""
+    allowed = {b: {_exact_pair(_coefficients(v, b))} for b, v in config["bed_models"].items()}
+    for case in config["calibration"]["cases"]:
+        allowed.setdefault(case["bed_model"], set()).add(_exact_pair(_coefficients(case, case["bed_model"])))
+    problems = []
+    for entry in datasets:
+        physics = entry.get("physics", {})
+        for key, value in physics.items():
+            name = key[len(PHYSICS) :]
+            if name in ("units", "flow") or name.startswith("bed_restitution_normal_"):
+                continue
+            if name.startswith("bed_restitution_tangential_"):
+                bed = name[len("bed_restitution_tangential_") :]
+                normal = physics[f"{PHYSICS}bed_restitution_normal_{bed}"]
+                pairs = zip(_listed(value), _listed(normal), strict=True)
+                found = {_exact_pair(pair) for pair in pairs}
+                if not found <= allowed.get(bed, set()):
+                    problems.append(
+                        f"{entry['path']}: the {bed} bed's (e, f) {sorted(found)}, the config's "
+                        f"{sorted(allowed.get(bed, set()))}"
+                    )
+                continue
+            configured = (
+                model_options(config)
+                if name == "model_options"
+                else config[PHYSICS_SECTIONS.get(name, "physics")].get(name)
+            )
+            if configured is None or _text(configured) != _text(value):
+                problems.append(f"{entry['path']}: {key} = {value!r}, the config's {configured!r}")
+    if problems:
+        raise StudyMismatch(
+            "the archive's netCDF files were made with other physics than config.resolved.yaml gives, so its "
+            "record would describe another flume (make them again with this config):\n  " + "\n  ".join(problems)
+        )
+
+
+def _listed(value) -> list:
+    return list(value) if isinstance(value, (list, tuple)) else [value]
+
+
+def _text(value) -> str:
+    # a float to 12 significant digits: the config's value and the same value read back from a file agree
+    return f"{float(value):.12g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
+def _exact_pair(pair) -> tuple[str, str]:
+    return _text(float(pair[0])), _text(float(pair[1]))
 
 
 def datacite(
@@ -120,11 +259,13 @@ def datacite(
     files: Mapping[str, str | Path],
     *,
     name: str,
+    config: Mapping,
     packed_at: str | None = None,
 ) -> dict:
     """The DataCite record of an archive.
 
-    ``project`` is the config's ``metadata:`` section (placeholders for missing keys),
+    ``config`` is the study's resolved config (config.resolved.yaml), whose flume and design the title
+    and abstract describe, ``project`` the config's ``metadata:`` section (placeholders for missing keys),
     ``provenance`` the content of provenance.json, ``files`` every data file of the archive by its
     path inside the archive's folder (e.g. ``datasets/bed_elevation.nc``) -> where to read it
     (the archive's packed copy), ``name`` the archive's name, ``packed_at`` when it is packed (an
@@ -133,12 +274,13 @@ def datacite(
     packed_at = packed_at or _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat()
     entries = [describe_file(rel, Path(path)) for rel, path in sorted(files.items())]
     datasets = [e for e in entries if "variables" in e]
+    check_physics(config, datasets)
     creator = _party(meta["creator_name"], meta["creator_type"], meta["creator_institution"])
     contributor = _party(meta["contributor_name"], None, None)
     return {
         "schemaVersion": SCHEMA_VERSION,
         "types": {"resourceTypeGeneral": "Dataset", "resourceType": RESOURCE_TYPE},
-        "titles": [{"title": TITLE}, {"title": name, "titleType": "AlternativeTitle"}],
+        "titles": [{"title": study_title(config)}, {"title": name, "titleType": "AlternativeTitle"}],
         "creators": [creator],
         "contributors": [{**contributor, "contributorType": contributor_type(meta["contributor_role"])}],
         "publisher": {"name": meta["publisher_name"]},
@@ -149,7 +291,7 @@ def datacite(
         "version": version(provenance),
         "rightsList": [rights(meta["license"])],
         "descriptions": [
-            {"description": ABSTRACT, "descriptionType": "Abstract"},
+            {"description": study_abstract(config), "descriptionType": "Abstract"},
             {"description": technical_info(provenance, datasets), "descriptionType": "TechnicalInfo"},
             {"description": project_info(meta), "descriptionType": "Other"},
         ],
@@ -189,12 +331,18 @@ def netcdf_contents(path: Path) -> dict:
         def listing(names):
             return [_variable(str(n), ds[n].attrs) for n in sorted(names, key=str)]
 
+        physics = {k: _json_value(v) for k, v in ds.attrs.items() if k.startswith(PHYSICS)}
         return {
             "title": ds.attrs.get("title"),
             "date_created": ds.attrs.get("date_created"),
+            **({"physics": physics} if physics else {}),
             "variables": listing(ds.data_vars),
             "coordinates": listing(ds.coords),
         }
+
+
+def _json_value(value):
+    return value.tolist() if hasattr(value, "tolist") else value
 
 
 def _variable(name: str, attrs: Mapping) -> dict:

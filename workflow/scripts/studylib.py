@@ -87,11 +87,14 @@ def write_text(path, text):
 
 
 def study_stamp(study):
-    """The grain, slope and model variant a figure was made with, as its corner shows them."""
-    return (
-        f"d = {study['grain_diameter'] * 1e3:g} mm, s = {study['specific_gravity']:g}, "
-        f"slope {study['energy_slope']:g}; variant: {study['variant']}"
+    """The study, its flume (grain, specific gravity, slope) and model variant a figure was made with,
+    as its corner shows them: the study by its name (config archive.name, key "name"), so that a
+    user's own flume is not taken for the paper's; the variant (validation.label) names the model."""
+    flume = (
+        f"d = {study['grain_diameter'] * 1e3:g} mm, s = {study['specific_gravity']:g}, slope {study['energy_slope']:g}"
     )
+    named = f"{study['name']}: {flume}" if study.get("name") else flume
+    return f"{named} (model variant: {study['variant']})"
 
 
 def save_figure(fig, png, pdf, dpi, study=None):
@@ -221,14 +224,147 @@ def engine_hashes(attr):
 
 def with_provenance(ds, snakemake, title, summary):
     """`ds` with the provenance attributes of this job first (provenance_attrs, from the engine
-    hashes its aggregation recorded in `engine_source_hash`), then the dataset's own attributes,
-    and every variable's standard name and coverage_content_type (saltation.output.metadata)."""
+    hashes its aggregation recorded in `engine_source_hash`), then the dataset's own attributes, the
+    physics it was made with (physics_attrs: from the run files and datasets it reads, and from its
+    own ``physics_*`` attributes, which must all agree), and every variable's standard name and
+    coverage_content_type (saltation.output.metadata)."""
     from saltation.output.metadata import apply_variable_metadata
 
     own = dict(ds.attrs)
     hashes = engine_hashes(own.pop("engine_source_hash", ""))
-    ds.attrs = {**provenance_attrs(snakemake, title, summary, hashes), **own}
+    made_by = {f"the dataset {Path(snakemake.output[0]).name} itself": _pop_physics(own)}
+    physics = physics_attrs({**made_by, **{path: physics_of_file(path) for path in own_inputs(snakemake)}})
+    ds.attrs = {**provenance_attrs(snakemake, title, summary, hashes), **own, **physics}
     return apply_variable_metadata(ds)
+
+
+# --- the physics a dataset was made with -----------------------------------------------------------
+# What every run of a dataset shares and a reader needs to know which flume and model it describes, as
+# the global attributes physics_<name> (the run files' param_<name>), with their units (None: a name).
+RUN_PHYSICS = {
+    "grain_diameter": "m",
+    "specific_gravity": "1",
+    "energy_slope": "1",
+    "kinematic_viscosity": "m2 s-1",
+    "fluid_density": "kg m-3",
+    "gravity": "m s-2",
+    # the options beyond the paper (saltation.warmup.OPTION_SWITCHES), off in the paper's model
+    "turbulence": None,
+    "lift_coefficient": "1",
+    "wet_restitution_coefficient": "1",
+}
+PHYSICS = "physics_"
+# The (e, f) of each bed model, one value or one per calibration case (paired by position).
+RESTITUTION = {"tangential": "bed_restitution_tangential", "normal": "bed_restitution_normal"}
+FLOWS = {0: "clear water", 1: "two-way coupled (mixed flow)"}
+FLOW_SEPARATOR = "; "
+# The input of a rule that holds other studies' datasets, compared with this one (validation.smk): they
+# carry their own physics, which is not this dataset's.
+COMPARED_INPUT = "compared"
+
+
+class PhysicsMismatch(ValueError):
+    """The inputs of a dataset were made with different physics: the dataset would mix two flumes."""
+
+
+def own_inputs(snakemake):
+    """The netCDF inputs of this job made by its own study (not those of COMPARED_INPUT)."""
+    compared = getattr(snakemake.input, COMPARED_INPUT, None) or []
+    compared = {str(compared)} if isinstance(compared, (str, Path)) else set(map(str, compared))
+    return [str(p) for p in snakemake.input if str(p).endswith(".nc") and str(p) not in compared]
+
+
+def physics_of_file(path):
+    """The physics of one netCDF input: a run file's from its parameters (param_*), a dataset's from
+    its physics_* attributes (none in a dataset written before them)."""
+    import netCDF4
+
+    with netCDF4.Dataset(path) as nc:
+        attrs = nc.__dict__
+    if "parameters_json" in attrs:
+        return physics_of_run(json.loads(attrs["parameters_json"]))
+    return _pop_physics(dict(attrs))
+
+
+def physics_of_run(params):
+    """{name: value} of one run's parameters (a run file's parameters_json), the flow and the bed
+    model's (e, f) as {"bed_restitution": {bed: {(e, f)}}, "flow": {...}}."""
+    from saltation.parameters import TABLE2_RESTITUTION
+    from saltation.warmup import options_in_use, options_label
+
+    physics = {name: _plain(params[name]) for name in RUN_PHYSICS if name in params}
+    physics["model_options"] = options_label(options_in_use(params))
+    physics["flow"] = {FLOWS[int(bool(params.get("mixed_flow", False)))]}
+    bed = str(params["bed_model"])
+    # a coefficient left unset (None) is the bed model's Table-2 value, as the engine reads it
+    pair = tuple(
+        float(TABLE2_RESTITUTION[bed][i] if params.get(key) is None else params[key])
+        for i, key in enumerate(RESTITUTION.values())
+    )
+    physics["bed_restitution"] = {bed: {pair}}
+    return physics
+
+
+def _pop_physics(attrs):
+    """The physics_* attributes of ``attrs`` (removed from it), in the form of physics_of_run."""
+    physics, original = {}, dict(attrs)
+    for key in [k for k in attrs if k.startswith(PHYSICS)]:
+        value = attrs.pop(key)
+        name = key[len(PHYSICS) :]
+        if name == "flow":
+            physics["flow"] = set(str(value).split(FLOW_SEPARATOR))
+        elif name.startswith(RESTITUTION["tangential"] + "_"):
+            bed = name[len(RESTITUTION["tangential"]) + 1 :]
+            normal = np.atleast_1d(original[f"{PHYSICS}{RESTITUTION['normal']}_{bed}"])
+            pairs = zip(np.atleast_1d(value).tolist(), normal.tolist(), strict=True)
+            physics.setdefault("bed_restitution", {})[bed] = {(float(e), float(f)) for e, f in pairs}
+        elif name.startswith(RESTITUTION["normal"] + "_") or name == "units":
+            continue  # read with its tangential partner; the units are RUN_PHYSICS's
+        else:
+            physics[name] = _plain(value.item() if hasattr(value, "item") and np.ndim(value) == 0 else value)
+    return physics
+
+
+def physics_attrs(sources):
+    """The physics_* global attributes of a dataset made from ``sources`` ({where: physics_of_file or
+    physics_of_run}): each flume parameter and the model options as the sources agree on them (a
+    PhysicsMismatch naming the parameter and two sources that differ otherwise), the flows and every
+    bed model's (e, f) pairs they hold together."""
+    seen, flows, pairs = {}, set(), {}
+    for where, physics in sources.items():
+        for name, value in physics.items():
+            if name == "flow":
+                flows |= value
+            elif name == "bed_restitution":
+                for bed, found in value.items():
+                    pairs.setdefault(bed, set()).update(found)
+            else:
+                seen.setdefault(name, {}).setdefault(_comparable(value), (value, where))
+    attrs = {}
+    for name, values in seen.items():
+        if len(values) > 1:
+            (a, where_a), (b, where_b) = list(values.values())[:2]
+            raise PhysicsMismatch(
+                f"{PHYSICS}{name}: the inputs of this dataset were made with different values, {a!r} ({where_a}) "
+                f"and {b!r} ({where_b}); one dataset describes one flume: make the inputs again with one config"
+            )
+        attrs[PHYSICS + name] = next(iter(values.values()))[0]
+    if flows:
+        attrs[PHYSICS + "flow"] = FLOW_SEPARATOR.join(sorted(flows))
+    for bed in sorted(pairs):
+        ordered = sorted(pairs[bed])
+        for index, kind in enumerate(RESTITUTION.values()):
+            values = [pair[index] for pair in ordered]
+            attrs[f"{PHYSICS}{kind}_{bed}"] = values[0] if len(values) == 1 else np.array(values)
+    units = [f"{PHYSICS}{name} {unit}" for name, unit in RUN_PHYSICS.items() if unit and PHYSICS + name in attrs]
+    if units:
+        attrs[PHYSICS + "units"] = ", ".join(units + (["bed restitution coefficients 1"] if pairs else []))
+    return attrs
+
+
+def _comparable(value):
+    # a float to 12 significant digits, so that the same value read back from two files compares equal
+    return f"{float(value):.12g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
 
 
 def _plain(value):
