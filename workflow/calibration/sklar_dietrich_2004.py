@@ -17,6 +17,7 @@ from saltation.calibration import (
 HERE = Path(__file__).parent
 IN_SAMPLE = [0.06, 0.1, 0.15]  # the fit: tau* <= 0.15
 OUT_OF_SAMPLE = [0.2, 0.3, 0.5]  # the check of the fitted model
+GRAVEL_FLUME = [0.08, 0.12, 0.2]  # docs/examples/gravel_flume_8mm.yaml's Shields numbers above 0.05
 
 SOURCE = f"""Sklar, L. S. and Dietrich, W. E. (2004), A mechanistic model for river incision into bedrock by saltating
 bed load, Water Resour. Res. 40, W06301, doi:10.1029/2003WR002496: their fits to flume data compiled from several
@@ -39,6 +40,13 @@ FILES = {
     "sklar_dietrich_2004.csv": (IN_SAMPLE, "rise", "In sample: the fit's targets (tau* <= 0.15)."),
     "sklar_dietrich_2004_centre_datum.csv": (IN_SAMPLE, "centre_above_bed", "In sample, other datum."),
     "sklar_dietrich_2004_out_of_sample.csv": (OUT_OF_SAMPLE, "rise", "Out of sample: the check at tau* 0.2-0.5."),
+    # the worked example of a user's gravel flume (docs/study.md, "A user's flume, end to end"): its
+    # measured hop heights and velocities would go here; the relations stand in for them
+    "sklar_dietrich_2004_gravel_flume.csv": (
+        GRAVEL_FLUME,
+        "rise",
+        "A stand-in for a gravel flume's own measurements at its tau* 0.08, 0.12, 0.2 (docs/examples/).",
+    ),
 }
 
 
