@@ -489,8 +489,12 @@ def calibrate(
     cache: dict = {}
     phase = ["grid"]
 
+    def candidate(x):
+        """The candidate a point runs as: clipped to the bounds, to 4 decimals (the cache's key)."""
+        return tuple(round(float(v), 4) for v in np.clip(x, low, high))
+
     def model(x):
-        key = tuple(round(float(v), 4) for v in np.clip(x, low, high))
+        key = candidate(x)
         if key not in cache:
             cache[key] = predictions(base, key[0], key[1], shields, seeds, jobs)
             if progress:
@@ -514,7 +518,7 @@ def calibrate(
         designs.append((centre, jacobian))
         half_width = half_width * 0.5
     phase[0] = "final"
-    last_step_point = point
+    last_step_point = candidate(point)  # as it ran, so that it compares equal to a candidate it is
     model(last_step_point)  # the last step's point is a candidate like any other
     keys = list(cache)
     chi2s = np.array([float(np.sum(residuals(cache[key], targets) ** 2)) for key in keys])

@@ -221,6 +221,10 @@ def study_engine_parameters(loaded: dict, path, bed: str | None) -> dict:
     if not isinstance(block, dict):
         raise ParameterError("config", f"{path}: section '{STUDY_BED_SECTION}.{bed}' must be a mapping of parameters")
     values.update(block)
+    # the fluid is every run's in the study (workflow/rules/common.smk), though its key sits with the coupling
+    mixed = loaded.get("mixed_flow", {})
+    if isinstance(mixed, dict) and "fluid_density" in mixed:
+        values["fluid_density"] = mixed["fluid_density"]
     return values
 
 
@@ -422,8 +426,8 @@ def reference_run(args) -> dict:
     --config is the study's config.yaml (its numerics), else of the engine's default run."""
     if args.config:
         loaded = yaml.safe_load(Path(args.config).read_text()) or {}
-        numerics = loaded.get("numerics", {}) if isinstance(loaded, dict) and is_study_config(loaded) else None
-        if isinstance(numerics, dict):
+        numerics = loaded.get("numerics") if isinstance(loaded, dict) and is_study_config(loaded) else None
+        if isinstance(numerics, dict):  # a variant file without numerics is no reference: the defaults are
             defaults = RunParameters()
             return dict(
                 group_max_time=float(numerics.get("group_max_time", defaults.group_max_time)),

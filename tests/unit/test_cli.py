@@ -307,3 +307,14 @@ def test_calibrate_with_a_config_prints_its_physics_and_does_not_warn(tmp_path, 
     assert "grain diameter 0.002 m, specific gravity 2.65, energy slope 0.005" in captured.err
     # the trust lines follow the result on stdout: the verdict, the chi^2 test, the run length
     assert "candidate" in captured.out and "goodness of fit: chi^2" in captured.out
+
+
+def test_a_study_config_gives_the_run_the_studys_fluid_as_the_study_gives_every_run():
+    # arrange: a user's flume whose fluid density sits, as in the study config, with the coupling keys
+    from saltation.cli import study_engine_parameters
+
+    loaded = {"physics": {"grain_diameter": 0.008}, "mixed_flow": {"fluid_density": 998.2, "seeds": 2}}
+    # act
+    values = study_engine_parameters(loaded, "flume.yaml", "regular")
+    # assert: the fluid is taken, the coupling's workflow keys are not
+    assert values == {"grain_diameter": 0.008, "fluid_density": 998.2}

@@ -22,12 +22,6 @@ rule calibration_fit:
         seeds=lambda w: int(config["calibration_fits"]["seeds"]),
         grid=lambda w: int(config["calibration_fits"]["grid"]),
         engine=ENGINE_HASH,
-        # the run the candidates' (shorter) group stages are set against in the report: the study's
-        reference_run=lambda w: dict(
-            group_max_time=float(config["numerics"]["group_max_time"]),
-            group_target_saltations=int(config["numerics"]["group_target_saltations"]),
-            source="the study's runs (config numerics)",
-        ),
     log:
         f"{RESULTS}/logs/calibration_fits/{{fit}}.log",
     threads: 2

@@ -174,6 +174,19 @@ def _engine_key_sources(case, bed, calib_index=None):
     return sources
 
 
+def study_engine_values(bed):
+    """The engine parameters every run of ``bed`` shares, sweep, coupled, calibration, fit and
+    sensitivity alike: the engine sections of the config, the bed model's coefficients and the fluid.
+    The fluid density is every run's (the clear-water runs' momentum budget in Pa), though its key sits
+    with the coupling; each dataset records it and refuses runs of different fluids (studylib.py)."""
+    values = {}
+    for section in ENGINE_SECTIONS:
+        values.update(config[section])
+    values.update(config["bed_models"][bed])
+    values["fluid_density"] = float(config["mixed_flow"]["fluid_density"])
+    return values
+
+
 def run_parameters(case, bed, tau, seed):
     """The flat engine parameters of one run: exactly the config keys this run depends on, so that
     changing another bed model's coefficient or another Shields number leaves it alone."""
@@ -193,13 +206,7 @@ def run_parameters(case, bed, tau, seed):
         values["bed_height_reading"] = reading
         values["labels"] = {**values["labels"], "case": case}
         return canonical(values)
-    values = {}
-    for section in ENGINE_SECTIONS:
-        values.update(config[section])
-    values.update(config["bed_models"][bed])
-    # the fluid is every run's (the clear-water runs' momentum budget in Pa), though its key sits with
-    # the coupling; each dataset records it and refuses runs of different fluids (studylib.py)
-    values["fluid_density"] = float(config["mixed_flow"]["fluid_density"])
+    values = study_engine_values(bed)
     if case == SWEEP_CASE:
         shields = SWEEP_TAU[tau]
     elif case == MIXED_CASE:
@@ -538,10 +545,7 @@ def fit_parameters(name):
     """The engine parameters of a fit's candidates: the study's sections and the bed model's, then the
     fit's own overrides (its Shields numbers, seeds and (e, f) come from the fit)."""
     fit = FITS[name]
-    values = {}
-    for section in ENGINE_SECTIONS:
-        values.update(config[section])
-    values.update(config["bed_models"][fit["bed_model"]])
+    values = study_engine_values(fit["bed_model"])
     values.update(fit.get("parameters", {}))
     values.update(bed_model=fit["bed_model"], group_stage=True)
     for key in ("bed_restitution_tangential", "bed_restitution_normal", "shields", "seed"):
@@ -633,10 +637,7 @@ def sensitivity_parameters():
     """The engine parameters of the design's runs: the study's sections, the bed model's, then the
     design's own overrides (the sampled parameters, the Shields number and the seed come per run)."""
     design = config["sensitivity"]
-    values = {}
-    for section in ENGINE_SECTIONS:
-        values.update(config[section])
-    values.update(config["bed_models"][design["bed_model"]])
+    values = study_engine_values(design["bed_model"])
     values.update(design.get("run", {}))
     values.update(bed_model=design["bed_model"], group_stage=True)
     for key in ("shields", "seed"):  # the sampled parameters stay: their options decide the compiled kernels

@@ -42,7 +42,14 @@ def main(snakemake):
         seeds=seeds,
         parameters=base.to_dict(),
         package_versions=studylib.package_versions(),
-        reference_run=dict(snakemake.params.reference_run),
+        # the run the candidates' (shorter) group stages are set against in the report: the study's.
+        # Read from the config, not a param: it changes one line of the report, and a param would
+        # rerun every fit when the study's run length changes
+        reference_run=dict(
+            group_max_time=float(snakemake.config["numerics"]["group_max_time"]),
+            group_target_saltations=int(snakemake.config["numerics"]["group_target_saltations"]),
+            source="the study's runs (config numerics)",
+        ),
     )
     write_report(result, Path(snakemake.output.fit).parent, provenance, out_of_sample)
     for warning in result.warnings:
