@@ -44,9 +44,17 @@ def write_run(path, params=None, flags=(0, 0), saltations=(2000, 20000), micro=(
         },
     )
     if coupling is not None:
-        converged, changes = coupling
+        converged, changes, *more = coupling
         ds["coupling_converged"] = ((), np.int8(converged))
         ds["coupling_change"] = ("coupling_iteration", np.array(changes, dtype=float))
+        if more:  # the balance of the count per iteration, the tolerances and the engine's stop reason
+            balances, tolerance, balance_tolerance, reason = more
+            ds["coupling_balance_ratio"] = ("coupling_iteration", np.array(balances, dtype=float))
+            ds.attrs.update(
+                param_coupling_tolerance=tolerance,
+                param_coupling_balance_tolerance=balance_tolerance,
+                coupling_stop_reason=reason,
+            )
     path.parent.mkdir(parents=True, exist_ok=True)
     ds.to_netcdf(path)
     return path
@@ -69,6 +77,20 @@ def test_a_run_file_gives_its_broken_assumptions_and_stage_flags_with_their_numb
     assert by_kind["shallow_flow"]["message"].startswith("shallow flow: h = 8.25 d is below 10 d")
     assert by_kind["group_short_of_target"]["value"] == pytest.approx(5000 / params.group_target_saltations)
     assert by_kind["group_mostly_micro_hops"]["value"] == pytest.approx(0.976)
+
+
+def test_a_coupled_flow_unconverged_on_its_count_balance_is_ranked_by_that_balance(tmp_path):
+    # arrange: the flow settled (0.001 u* against 0.05) but the count's balance is 0.784 against 10 %,
+    # as in the gravel flume's regular bed at tau* 0.05
+    reason = "not converged in 20 iterations: last change 0.001 u*, closure balance 0.784"
+    coupling = (0, [0.3, 0.001], [0.7, 0.784], 0.05, 0.1, reason)
+    path = write_run(run_path(tmp_path, case="mixed"), coupling=coupling)
+    # act
+    (found,) = run_warnings.read_run(path)
+    # assert: the distance from convergence is the balance's, in its tolerance; the engine's reason is said
+    assert found["kind"] == "coupling_unconverged"
+    assert found["value"] == pytest.approx(abs(0.784 - 1) / 0.1)
+    assert found["message"] == f"coupled flow {reason}"
 
 
 def test_an_unconverged_coupled_flow_is_read_with_its_last_change(tmp_path):
@@ -131,6 +153,19 @@ def test_the_end_of_a_study_reads_the_summary_file_when_it_is_newer_than_every_r
     lines, loud = run_warnings.end_of_study(tmp_path / "results", [str(path)], json_path, "run_warnings.md")
 
     assert loud and lines[0].endswith("(details: run_warnings.md)")
+
+
+def test_a_finished_target_short_of_the_study_gets_one_line_without_reading_the_runs(tmp_path):
+    # arrange: a run newer than any summary, and a file that would fail if it were read
+    good = write_run(run_path(tmp_path, seed=1), flags=(0, run_quality.UNCONVERGED))
+    broken = run_path(tmp_path, seed=2)
+    broken.write_bytes(b"not a netCDF file")
+    # act
+    lines, loud = run_warnings.end_of_study(
+        tmp_path / "results", [str(good), str(broken)], tmp_path / "none.json", "run_warnings.md", read_runs=False
+    )
+    # assert
+    assert not loud and len(lines) == 1 and lines[0].startswith("run warnings: not summarised for this target")
 
 
 def test_the_end_of_a_study_never_fails_on_a_file_it_cannot_read(tmp_path):

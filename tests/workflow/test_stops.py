@@ -131,7 +131,7 @@ def test_after_a_clean_study_the_next_command_does_not_report_a_stale_lock(tmp_p
 
 
 # --- a results folder that refuses writes ------------------------------------------------------------
-def test_a_read_only_results_folder_is_refused_before_the_plan_with_one_message(tmp_path):
+def test_a_read_only_results_folder_is_refused_before_any_job_in_one_line_and_a_dry_run_is_not(tmp_path):
     study = copy_workflow(tmp_path / "readonly")
     shutil.copy(TINY, study / "tiny.yaml")
     results = study / "results"
@@ -141,10 +141,14 @@ def test_a_read_only_results_folder_is_refused_before_the_plan_with_one_message(
         pytest.skip(f"cannot mount a read-only tmpfs (needs root and mount permission): {mounted.stderr}")
     try:
         proc = snakemake(study, "-j2", "--configfile", "tiny.yaml", check=False)
+        dry = snakemake(study, "-n", "-j2", "--configfile", "tiny.yaml", check=False)
     finally:
         subprocess.run(["umount", "-l", str(results)], check=True)
     text = proc.stdout + proc.stderr
     assert proc.returncode != 0
     assert f"results directory '{results.name}' cannot be written" in text, text[-3000:]
-    assert "Traceback" not in text and "PermissionError" not in text and "Job stats" not in text, text[-3000:]
+    assert "Traceback" not in text and "PermissionError" not in text, text[-3000:]
+    assert "Finished jobid" not in text  # refused when the jobs would start (after the plan), before any
     assert not os.listdir(results)
+    # a dry run (or --report, --unlock) of a read-only, archived study writes nothing there: not refused
+    assert dry.returncode == 0, dry.stdout[-2000:] + dry.stderr[-2000:]

@@ -221,6 +221,15 @@ def test_figs_7_8_runs_move_to_the_sweeps_shields_number_nearest_the_papers_023(
     assert "results/runs/calib-e0.70-f0.40/regular/tau-0.3/seed-1.nc" in chosen.stdout
 
 
+def test_a_value_of_neither_allowed_kind_is_told_what_is_allowed(workdir):
+    assert_rejected(
+        run_with(workdir, lambda c: c["calibration"].update(shields=-1)),
+        workdir,
+        "config key 'calibration.shields': -1 is not valid under any of the given schemas; allowed: ",
+        "or auto",
+    )
+
+
 def test_unknown_reading_of_the_report(workdir):
     assert_rejected(
         run_with(workdir, lambda c: c["readings"].update(hop="camera")), workdir, "'camera' is not one of", "hop"

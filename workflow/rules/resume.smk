@@ -19,15 +19,17 @@ import results_lock
 import stale_lock
 
 if workflow.is_main_process:
-    try:
-        results_lock.check_writable(RESULTS)  # before the plan: a read-only results folder runs nothing
-    except results_lock.ResultsNotWritableError as err:
-        raise WorkflowError(str(err)) from None
     stale_lock.remove_stale_lock(RESULTS)
 
 
 onstart:
     graceful_stop.defer_sigterm_handler()
+    # when jobs are to run, not at parse time: a dry run, --report or --unlock of a read-only (archived)
+    # study writes nothing into its results and is not refused
+    try:
+        results_lock.check_writable(RESULTS)
+    except results_lock.ResultsNotWritableError as err:
+        raise WorkflowError(str(err)) from None
     results_lock.acquire(RESULTS)
     stale_lock.remove_leftovers(RESULTS)
     stale_lock.record_owner()

@@ -25,8 +25,11 @@ rule run_warnings:
         "../scripts/run_warnings.py"
 
 
+# A finished whole study has its summary fresh; a finished smaller target does not, and gets one line. A
+# failed study has none: the run files it made are read, so that the user hears what went wrong in them.
 onsuccess:
-    run_warnings.log_end_of_study(logger, RESULTS, study_runs(), RUN_WARNINGS["json"], RUN_WARNINGS["md"])
+    run_warnings.log_end_of_study(logger, RESULTS, study_runs(), RUN_WARNINGS["json"], RUN_WARNINGS["md"],
+                                  read_runs=False)
 
 
 onerror:

@@ -42,7 +42,26 @@ def describe(error: ValidationError) -> str:
             lines.append(f"config key '{full}' is not a key of {where}; {hint}")
         return "\n".join(lines)
     message = error.message if len(error.message) <= 300 else error.message[:300] + " ..."
+    if error.validator in ("oneOf", "anyOf"):  # "... is not valid under any of the given schemas": say which
+        message += f"; allowed: {_alternatives(error.schema)}"
     return f"config key '{section or '(top level)'}': {message}"
+
+
+def _alternatives(schema) -> str:
+    """What a oneOf/anyOf key accepts, e.g. "a number > 0, or 'auto'" (its description when it has one)."""
+    if schema.get("description"):
+        return " ".join(str(schema["description"]).split())
+    said = []
+    for branch in schema.get("oneOf", schema.get("anyOf", [])):
+        if "const" in branch:
+            said.append(repr(branch["const"]))
+        elif "enum" in branch:
+            said.append(" or ".join(map(repr, branch["enum"])))
+        else:
+            bounds = [f"> {branch['exclusiveMinimum']}" if "exclusiveMinimum" in branch else ""]
+            bounds += [f">= {branch['minimum']}" if "minimum" in branch else ""]
+            said.append(" ".join([f"a {branch.get('type', 'value')}", *filter(None, bounds)]))
+    return ", or ".join(said)
 
 
 def short_error(error: WorkflowError) -> WorkflowError:

@@ -75,7 +75,14 @@ def assumption_kinds():
     }
 
 
-COUPLING_KIND = Kind("coupled flow unconverged (iteration limit reached)", "last change / u*", "high")
+# A coupled run stops unconverged on either of its two criteria (the flow's change between iterations,
+# the count's closure balance); its distance from convergence is the larger of the two in units of
+# its own tolerance, so that the worst case is the one furthest from either.
+COUPLING_KIND = Kind(
+    "coupled flow unconverged (iteration limit reached)",
+    "residual / tolerance (flow change or count balance, the larger)",
+    "high",
+)
 
 
 def kinds():
@@ -110,6 +117,9 @@ def read_run(path):
         micro = [float(v) for v in nc["micro_hop_fraction"][:]]
         coupling_converged = int(nc["coupling_converged"][...]) if "coupling_converged" in nc.variables else None
         changes = [float(v) for v in nc["coupling_change"][:]] if "coupling_change" in nc.variables else []
+        balances = (
+            [float(v) for v in nc["coupling_balance_ratio"][:]] if "coupling_balance_ratio" in nc.variables else []
+        )
     recorded = [line for line in str(attrs.get("physics_warnings", "")).split("\n") if line]
     if recorded:
         # the number behind each recorded line: the same check on the parameters the file records
@@ -136,12 +146,22 @@ def read_run(path):
     if coupling_converged == 0:
         change = changes[-1] if changes else float("nan")
         tolerance = attrs.get("param_coupling_tolerance")
+        distances = []
+        if tolerance:
+            distances.append(change / float(tolerance))
+        balance_tolerance = attrs.get("param_coupling_balance_tolerance")
+        if balances and balance_tolerance:
+            distances.append(abs(balances[-1] - 1.0) / float(balance_tolerance))
+        finite = [d for d in distances if math.isfinite(d)]
+        message = attrs.get("coupling_stop_reason") or (
+            f"not converged: the last iteration changed the flow by {change:.3g} u*"
+            + (f" (tolerance {float(tolerance):g} u*)" if tolerance is not None else "")
+        )
         found.append(
             dict(
                 kind="coupling_unconverged",
-                value=_finite(change),
-                message=f"coupled flow unconverged: the last iteration changed the flow by {change:.3g} u*"
-                + (f" (tolerance {float(tolerance):g} u*)" if tolerance is not None else ""),
+                value=max(finite) if finite else (_finite(change) if not tolerance else None),
+                message=f"coupled flow {message}",
             )
         )
     order = list(kinds())
@@ -277,11 +297,13 @@ def existing_summary(json_path, runs):
     return summary
 
 
-def end_of_study(results, runs, json_path, md_path):
+def end_of_study(results, runs, json_path, md_path, read_runs=True):
     """(lines, loud) for the console at the end of a study (warnings.smk's onsuccess and onerror): from
-    run_warnings.json when it is up to date, else from the run files there are (a study that failed, or
-    a target short of the whole study); loud when some run carries a warning or the summary failed.
-    Never raises: a summary that cannot be built is one line saying so."""
+    run_warnings.json when it is up to date, else, with ``read_runs``, from the run files there are (a
+    study that failed), else one line saying how to get it (a target short of the whole study, such as
+    one figure or the calibration fits, which should not wait for hundreds of files to be opened);
+    loud when some run carries a warning or the summary failed. Never raises: a summary that cannot be
+    built is one line saying so."""
     try:
         present = [r for r in runs if os.path.exists(r)]
         if not present:
@@ -289,6 +311,8 @@ def end_of_study(results, runs, json_path, md_path):
         summary = existing_summary(json_path, present)
         if summary is not None:
             return console_lines(summary, md_path), bool(summary["kinds"])
+        if not read_runs:
+            return [f"run warnings: not summarised for this target ({json_path} is made by the whole study)"], False
         per_run, unreadable = {}, 0
         for run in sorted(present):
             try:
@@ -302,9 +326,9 @@ def end_of_study(results, runs, json_path, md_path):
         return [f"run warnings: no summary ({type(err).__name__}: {err})"], True
 
 
-def log_end_of_study(log, results, runs, json_path, md_path) -> None:
+def log_end_of_study(log, results, runs, json_path, md_path, read_runs=True) -> None:
     """The summary's few lines on Snakemake's ``log``: a warning when a run carries one, else info."""
-    lines, loud = end_of_study(results, runs, json_path, md_path)
+    lines, loud = end_of_study(results, runs, json_path, md_path, read_runs)
     if lines:
         (log.warning if loud else log.info)("\n".join(lines))
 
