@@ -3,7 +3,6 @@
 import xarray as xr
 
 import studylib
-from sweep_plot import wrapped_note
 
 LINES = ["-", "--", "-.", ":"]
 PAPER_SHIELDS = 0.23  # the Shields number of the paper's Figs. 7 and 8
@@ -54,7 +53,7 @@ def plot_existence(snakemake, title):
         ax.set_ylabel(r"height of the grain centre $y / d$")
         ax.set_title(f"{title}\n{shields_title(ds['shields'])}")
         ax.legend(fontsize=7, loc="upper right")
-        wrapped_note(
+        studylib.figure_note(
             fig,
             f"band: ±1 standard error over {ds.sizes['seed']} seeds; triangles: centroid of each density"
             + off_sweep_note(ds["shields"], opts.get("sweep_shields")),

@@ -4,7 +4,7 @@ against the Shields number, one series per bed model."""
 import xarray as xr
 
 import studylib
-from sweep_plot import errorbar_series, wrapped_note
+from sweep_plot import errorbar_series
 
 
 def main(snakemake):
@@ -31,7 +31,7 @@ def main(snakemake):
         axes[0].legend(fontsize=7)
         fig.suptitle("Fig. 12  Clear-water / mixed-flow correction (two-way coupled PSI-cell model)")
         seeds = ds.sizes["seed"]
-        wrapped_note(
+        studylib.figure_note(
             fig,
             f"ratio paired within each coupled run (first iteration = clear water, same seed); "
             f"mean over {seeds} seed(s), error bars: seed-to-seed standard error",

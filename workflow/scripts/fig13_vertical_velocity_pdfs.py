@@ -7,7 +7,6 @@ import numpy as np
 import xarray as xr
 
 import studylib
-from sweep_plot import wrapped_note
 
 SPEED_MARGIN = 0.05  # of the plotted speed range, on either side of it
 
@@ -59,7 +58,7 @@ def main(snakemake):
         ax.set_ylim(bottom=0)  # a density: a band's lower edge below zero is noise
     which = "" if not suffix else " (collision-free saltations)"
     fig.suptitle(f"Fig. 13  PDFs of the vertical grain velocity just before and after a bed contact{which}", fontsize=9)
-    wrapped_note(
+    studylib.figure_note(
         fig,
         f"group-stage saltations{which or ' (every saltation, the paper hop)'}; band: ±1 seed-to-seed standard "
         "error; n = contacts over all seeds",

@@ -5,7 +5,7 @@ and beside it the transport rate over Meyer-Peter & Mueller: clear water (filled
 import xarray as xr
 
 import studylib
-from sweep_plot import errorbar_series, wrapped_note
+from sweep_plot import errorbar_series
 
 
 def main(snakemake):
@@ -40,7 +40,7 @@ def main(snakemake):
     more, names = right.get_legend_handles_labels()
     fig.legend(handles + more, labels + names, loc="outside right center", fontsize=7)
     closure = ds.attrs.get("coupling_closure", "")
-    wrapped_note(
+    studylib.figure_note(
         fig,
         "filled, solid: clear water with the Meyer-Peter & Mueller grain count; open, dashed: the converged mixed "
         f"flow with the grain-count closure {closure}. Error bars: seed-to-seed standard error. Fernandez Luque & "

@@ -16,7 +16,6 @@ import numpy as np
 import xarray as xr
 
 import studylib
-from sweep_plot import wrapped_note
 
 LINE_STYLES = ("-", "--", ":", "-.")
 CLEAR_ALPHA = 0.3  # the clear-water values beside the coupled ones
@@ -161,7 +160,7 @@ def main(snakemake):
         handles += [more[i] for i in keep]
         labels += [names[i] for i in keep]
     axes[2, 2].legend(handles, labels, fontsize=6.5, loc="upper left", frameon=False)
-    wrapped_note(
+    studylib.figure_note(
         fig,
         f"filled, solid: {models[0]}"
         + "".join(f"; open, {LINE_STYLES[m % 4]}: {model}" for m, model in enumerate(models) if m)

@@ -415,9 +415,20 @@ def add_flagged_runs(ds, flags, what="group stage"):
     return ds
 
 
+NOTE_POINTS = 6.5  # the font size of a figure's note
+# A character of the note's font is about 0.55 of its size wide on average (DejaVu Sans, lower case and digits).
+NOTE_CHARACTER_EM = 0.55
+
+
 def figure_note(fig, text):
-    # Below everything (saved with bbox_inches="tight", so the figure grows to hold it).
-    fig.text(0.01, -0.01, text, fontsize=6.5, color="0.35", ha="left", va="top")
+    """``text`` below everything, each line wrapped to the figure's width: the figure is saved with
+    bbox_inches="tight", so it grows to hold the note, and a note wider than the figure would widen the
+    canvas, leaving a blank strip beside the panels."""
+    import textwrap
+
+    width = max(20, int(fig.get_figwidth() * 72 / (NOTE_POINTS * NOTE_CHARACTER_EM)))
+    wrapped = "\n".join(textwrap.fill(line, width) for line in text.split("\n"))
+    fig.text(0.01, -0.01, wrapped, fontsize=NOTE_POINTS, color="0.35", ha="left", va="top")
 
 
 def add_fernandez_luque_van_beek(ds, shields, critical_shields, dims):

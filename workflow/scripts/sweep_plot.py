@@ -1,15 +1,8 @@
-"""Figs. 9-12 share the sweep layout: a quantity against the Shields number, one series per bed; every
-figure's note below its panels is wrapped here to the figure's width."""
-
-import textwrap
+"""Figs. 9-12 share the sweep layout: a quantity against the Shields number, one series per bed."""
 
 import numpy as np
 
 import studylib
-
-NOTE_POINTS = 6.5  # the font size of studylib.figure_note
-# A character of the note's font is about 0.55 of its size wide on average (DejaVu Sans, lower case and digits).
-NOTE_CHARACTER_EM = 0.55
 
 
 def errorbar_series(ax, ds, name, scale, bed, filled=True, label=None, offset=0.0, flow="clear_water", ls="-"):
@@ -33,13 +26,6 @@ def errorbar_series(ax, ds, name, scale, bed, filled=True, label=None, offset=0.
         ls=ls,
         label=label,
     )
-
-
-def wrapped_note(fig, text):
-    """studylib.figure_note with each line of ``text`` wrapped to the figure's width: a note wider than the
-    figure makes savefig's tight bounding box widen the canvas, leaving a blank strip beside the panels."""
-    width = max(20, int(fig.get_figwidth() * 72 / (NOTE_POINTS * NOTE_CHARACTER_EM)))
-    studylib.figure_note(fig, "\n".join(textwrap.fill(line, width) for line in text.split("\n")))
 
 
 def mean_against_shields(snakemake, name, figure, symbol, word):
@@ -68,7 +54,7 @@ def mean_against_shields(snakemake, name, figure, symbol, word):
         ax.set_ylabel(rf"mean saltation {word} ${symbol} / d$")
         ax.set_title(f"Fig. {figure}  Mean saltation {word} (clear water)")
         fig.legend(loc="outside right center", fontsize=7)
-        wrapped_note(
+        studylib.figure_note(
             fig,
             "filled, solid: every saltation from contact to contact (the paper's hop); open, dashed: the saltations "
             "no grain collision relayed.\nerror bars: seed-to-seed standard error; mixed-flow correction (Fig. 12) "
