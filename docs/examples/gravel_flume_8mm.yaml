@@ -37,8 +37,9 @@ calibration_fits:                  # `snakemake -j2 calibration_fits --configfil
       # measured targets: quantity, tau*, value, uncertainty (one standard deviation), their datum in
       # the file's header; here Sklar & Dietrich's relations stand in for the flume's own data
       targets: workflow/calibration/sklar_dietrich_2004_gravel_flume.csv
-      # run lengths for an 8 mm grain: at one tau* a hop lasts in proportion to sqrt(d / ((s - 1) g)),
-      # 1.25 times the worked example's (5 mm, s = 2.6), so its 6 s of group stage become 8 s for as
-      # many hops
-      parameters: {pilot_spinup_hops: 10, pilot_saltations: 300, group_target_saltations: 3000, group_max_time: 8.0,
+      # run lengths for an 8 mm grain: at one tau* a hop lasts 1.25 times the worked example's (5 mm,
+      # s = 2.6; in proportion to sqrt(d / ((s - 1) g))), and the group over the 100 d bed holds fewer
+      # grains (11 at tau* 0.08, 34 at 0.2): in 8 s the median candidate made 290-830 of its 3000 saltations.
+      # 60 s is the limit; the runs stop at their 3000 saltations, after 2 s of wall time each
+      parameters: {pilot_spinup_hops: 10, pilot_saltations: 300, group_target_saltations: 3000, group_max_time: 60.0,
                    checkpoint_interval: 0.25, domain_length_over_d: 100}
