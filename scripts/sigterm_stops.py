@@ -1,4 +1,5 @@
-"""Stop the tiny study with SIGTERM many times, at different moments, and count the stops that hang.
+"""Stop the tiny study with SIGTERM (or SIGINT) many times, at different moments, and count the stops
+that hang or that end with exit code 0 (a stop lost: the study ran on to its end).
 
 Each stop starts the study (`snakemake -j2 --configfile tiny.yaml`) in one scratch folder, waits for
 its moment — every other stop a random time after the start (parsing, planning, compiling), the others
@@ -10,6 +11,7 @@ folder (a study that finished before its signal is started again from nothing), 
 every phase of the study. docs/study.md ("Faults") quotes its figures.
 
     .venv/bin/python scripts/sigterm_stops.py --stops 25 --seed 1
+    .venv/bin/python scripts/sigterm_stops.py --signal SIGINT --stops 16 --seed 5
 """
 
 from __future__ import annotations
@@ -43,7 +45,9 @@ def run_files(folder: Path) -> int:
     return len(list((folder / "results" / "runs").glob("**/*.nc")))
 
 
-def one_stop(folder: Path, delay: float | None, new_runs: int | None, hang: float) -> tuple[str, float, int]:
+def one_stop(
+    folder: Path, delay: float | None, new_runs: int | None, hang: float, signum: int = signal.SIGTERM
+) -> tuple[str, float, int]:
     """(outcome, seconds from SIGTERM to exit, run files at the signal) of a stop ``delay`` seconds after
     the start or once ``new_runs`` more run files exist; outcome is 'stopped', 'finished' (done before
     the signal) or 'HUNG'."""
@@ -55,6 +59,8 @@ def one_stop(folder: Path, delay: float | None, new_runs: int | None, hang: floa
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         start_new_session=True,
+        # a process started in a shell's background inherits SIGINT ignored: give the study the default
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     while proc.poll() is None:
         if delay is not None and time.monotonic() - started >= delay:
@@ -66,10 +72,11 @@ def one_stop(folder: Path, delay: float | None, new_runs: int | None, hang: floa
         return "finished", time.monotonic() - started, run_files(folder)
     files = run_files(folder)
     signalled = time.monotonic()
-    os.killpg(proc.pid, signal.SIGTERM)
+    os.killpg(proc.pid, signum)
     try:
-        proc.wait(timeout=hang)
-        return "stopped", time.monotonic() - signalled, files
+        code = proc.wait(timeout=hang)
+        # a stop must say it stopped: exit code 0 would tell a cluster or a script that the study is done
+        return ("stopped" if code != 0 else "EXIT 0"), time.monotonic() - signalled, files
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
@@ -83,6 +90,7 @@ def main(argv=None) -> int:
     parser.add_argument("--earliest", type=float, default=0.5, help="earliest signal after a start, s (0.5)")
     parser.add_argument("--latest", type=float, default=12.0, help="latest signal after a start, s (12)")
     parser.add_argument("--hang", type=float, default=60.0, help="seconds after which a stop is a hang (60)")
+    parser.add_argument("--signal", default="SIGTERM", choices=["SIGTERM", "SIGINT"], help="the signal (SIGTERM)")
     parser.add_argument(
         "--checkout",
         type=Path,
@@ -95,8 +103,8 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="sigterm-stops-") as scratch:
         folder = Path(scratch) / "study"
         fresh_study(folder, args.checkout)
-        stops, hung, times = 0, 0, []
-        print("stop  signalled                 run files  outcome  exit after SIGTERM (s)")
+        stops, hung, zero, times = 0, 0, 0, []
+        print("stop  signalled                 run files  outcome  exit after the signal (s)")
         while stops < args.stops:
             if stops % 2 == 0:
                 delay, new_runs = rng.uniform(args.earliest, args.latest), None
@@ -104,20 +112,21 @@ def main(argv=None) -> int:
             else:
                 delay, new_runs = None, rng.randint(1, 10)
                 moment = f"after {new_runs} new run files"
-            outcome, seconds, files = one_stop(folder, delay, new_runs, args.hang)
+            outcome, seconds, files = one_stop(folder, delay, new_runs, args.hang, getattr(signal, args.signal))
             if outcome == "finished":
                 fresh_study(folder, args.checkout)  # nothing left to stop: start the study again from nothing
                 continue
             stops += 1
             hung += outcome == "HUNG"
+            zero += outcome == "EXIT 0"
             times.append(seconds)
             print(f"{stops:4d}  {moment:24s}  {files:9d}  {outcome:7s}  {seconds:22.1f}", flush=True)
     times.sort()
     print(
-        f"{stops} stops, {hung} hung (> {args.hang:g} s); exit after SIGTERM: median {times[len(times) // 2]:.1f} s, "
-        f"longest {times[-1]:.1f} s"
+        f"{stops} stops by {args.signal}, {hung} hung (> {args.hang:g} s), {zero} exited with 0; exit after the "
+        f"signal: median {times[len(times) // 2]:.1f} s, longest {times[-1]:.1f} s"
     )
-    return 1 if hung else 0
+    return 1 if hung or zero else 0
 
 
 if __name__ == "__main__":

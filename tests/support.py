@@ -54,6 +54,15 @@ def move(tracker, i, start, end, u_start, u_end, stage=layout.STAGE_PILOT, t0=0.
     move_with_bed_contacts(t.state, i, (*start, *u_start), (*end, *u_end), t0, DT, stage, t.world, t.records)
 
 
+def default_sigint() -> None:
+    """preexec_fn of a study that a test interrupts with SIGINT: a process started in the background of a
+    shell (a CI runner's, `cmd &`) inherits SIGINT ignored, and Python then installs no KeyboardInterrupt
+    handler, so the Ctrl-C the test sends would do nothing; this gives the study the terminal's default."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def copy_workflow(target: Path) -> Path:
     """The workflow's files in ``target``, so that a test's results never touch the checkout's."""
     target.mkdir(parents=True, exist_ok=True)

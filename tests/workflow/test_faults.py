@@ -21,7 +21,7 @@ from pathlib import Path
 
 import netCDF4
 import pytest
-from support import REPO, SNAKEMAKE, TINY, copy_workflow, snakemake
+from support import REPO, SNAKEMAKE, TINY, copy_workflow, default_sigint, snakemake
 
 from saltation.cli import main as saltation_main
 from saltation.output.checksum import file_sha256, sidecar_path, sums_line
@@ -259,6 +259,7 @@ def test_a_study_stopped_by_sigterm_then_sigint_resumes_with_the_plain_command(t
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
             start_new_session=True,
+            preexec_fn=default_sigint,  # the Ctrl-C below must reach it however pytest was started
         )
 
     # act: pre-empted (SIGTERM to every process of the job), resumed, interrupted (Ctrl-C), resumed

@@ -15,7 +15,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from support import REPO, SNAKEMAKE, TINY, copy_workflow, snakemake
+from support import REPO, SNAKEMAKE, TINY, copy_workflow, default_sigint, snakemake
 
 sys.path.insert(0, str(REPO / "workflow" / "scripts"))
 import stale_lock  # noqa: E402
@@ -39,12 +39,21 @@ PREEMPTED_STUDY = textwrap.dedent(
         scheduler = signal.getsignal(signal.SIGTERM).__self__  # Snakemake's JobScheduler
         if {defer}:
             graceful_stop.defer_sigterm_handler()
+            graceful_stop.backstop_sigint()
         select = scheduler._job_selector
+        stopped = []
 
         def preempted_while_selecting(*args, **kwargs):
             # the scheduler holds its lock here, as it does while cbc solves the ILP of a real study
-            os.kill(os.getpid(), signal.SIGTERM)
-            time.sleep(0.2)  # the handler runs now, inside the lock
+            if not stopped:
+                stopped.append(True)
+                try:
+                    os.kill(os.getpid(), signal.{signal})
+                    time.sleep(0.2)  # the handler runs now, inside the lock
+                except KeyboardInterrupt:
+                    if not {swallow}:
+                        raise
+                    # swallowed, as Snakemake's log handler swallows one raised while it writes a record
             return select(*args, **kwargs)
 
         scheduler._job_selector = preempted_while_selecting
@@ -52,12 +61,23 @@ PREEMPTED_STUDY = textwrap.dedent(
 )
 
 
-def preempted_study(workdir: Path, defer: bool, timeout: float) -> subprocess.CompletedProcess | None:
-    """A small workflow that receives SIGTERM while its scheduler selects jobs; None if it hung."""
+def preempted_study(
+    workdir: Path, defer: bool, timeout: float, signal_name="SIGTERM", swallow=False
+) -> subprocess.CompletedProcess | None:
+    """A small workflow that receives ``signal_name`` while its scheduler selects jobs (a KeyboardInterrupt
+    swallowed there with ``swallow``); None if it hung."""
     workdir.mkdir()
-    (workdir / "Snakefile").write_text(PREEMPTED_STUDY.format(scripts=str(REPO / "workflow" / "scripts"), defer=defer))
+    snakefile = PREEMPTED_STUDY.format(
+        scripts=str(REPO / "workflow" / "scripts"), defer=defer, signal=signal_name, swallow=swallow
+    )
+    (workdir / "Snakefile").write_text(snakefile)
     proc = subprocess.Popen(
-        SNAKEMAKE + ["-j2"], cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+        SNAKEMAKE + ["-j2"],
+        cwd=workdir,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        preexec_fn=default_sigint,
     )
     try:
         out, _ = proc.communicate(timeout=timeout)
@@ -86,6 +106,22 @@ def test_without_the_deferred_handler_snakemake_deadlocks_on_that_sigterm(tmp_pa
             "this Snakemake's SIGTERM handler no longer deadlocks inside the scheduler's lock: "
             "workflow/scripts/graceful_stop.py may be dropped"
         )
+
+
+def test_a_ctrl_c_that_snakemake_swallows_still_stops_the_study(tmp_path):
+    # act: SIGINT, its KeyboardInterrupt swallowed where it is raised, with the study's handlers
+    stopped = preempted_study(tmp_path / "backstop", defer=True, timeout=120, signal_name="SIGINT", swallow=True)
+    # assert: stopped by the SIGTERM stop SIGINT asked for, not run on to the end with exit code 0
+    assert stopped is not None, "the study hung after SIGINT"
+    assert stopped.returncode != 0, stopped.stdout
+    assert len(list((tmp_path / "backstop" / "out").glob("*.txt"))) < 6
+
+
+def test_without_the_backstop_a_swallowed_ctrl_c_is_lost_and_the_study_ends_with_0(tmp_path):
+    """What backstop_sigint guards against: the interrupt lost, the study done as if never stopped."""
+    lost = preempted_study(tmp_path / "plain", defer=False, timeout=120, signal_name="SIGINT", swallow=True)
+    assert lost is not None and lost.returncode == 0, lost and lost.stdout
+    assert len(list((tmp_path / "plain" / "out").glob("*.txt"))) == 6
 
 
 def test_the_deferred_handler_is_installed_once_and_only_over_a_handler():

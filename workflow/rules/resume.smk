@@ -13,7 +13,8 @@
 # writing them while this one holds the lock).
 #
 # Snakemake's SIGTERM handler can deadlock the study when the signal arrives while the scheduler holds
-# its lock (graceful_stop.py explains how); it is run in a thread of its own, so every SIGTERM stops.
+# its lock, and its log handler can swallow a Ctrl-C (graceful_stop.py explains both): the SIGTERM
+# handler runs in a thread of its own, and SIGINT also asks for that stop, so every stop stops.
 import graceful_stop  # workflow/scripts/ (on the path from common.smk)
 import results_lock
 import stale_lock
@@ -24,6 +25,7 @@ if workflow.is_main_process:
 
 onstart:
     graceful_stop.defer_sigterm_handler()
+    graceful_stop.backstop_sigint()
     # when jobs are to run, not at parse time: a dry run, --report or --unlock of a read-only (archived)
     # study writes nothing into its results and is not refused
     try:
