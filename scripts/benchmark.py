@@ -41,7 +41,8 @@ except ImportError:  # an engine from before the public API (comparisons against
     from saltation.simulation import simulate  # noqa: E402
 from saltation.beds import build_bed  # noqa: E402
 from saltation.flow.profile import clear_water_profile  # noqa: E402
-from saltation.impl import layout  # noqa: E402
+from saltation.impl import records  # noqa: E402
+from saltation.measurements import saltation_mask  # noqa: E402
 from saltation.simulation import initial_group_state  # noqa: E402
 from saltation.tracker import Tracker  # noqa: E402
 from saltation.warmup import compile_kernels  # noqa: E402
@@ -60,9 +61,9 @@ def free_flight_rate(n_grains=1000, steps=8000) -> float:
     init[:, 0] = np.arange(n_grains) * 4 * params.grain_diameter
     init[:, 1] = 1e3  # far above the bed: drag and gravity only
     tracker = Tracker(params, bed, clear_water_profile(params), init)
-    tracker.run(10, layout.STAGE_PILOT)
+    tracker.run(10, records.STAGE_PILOT)
     started = time.perf_counter()
-    tracker.run(steps, layout.STAGE_PILOT)
+    tracker.run(steps, records.STAGE_PILOT)
     return n_grains * steps / (time.perf_counter() - started)
 
 
@@ -76,11 +77,11 @@ def group_rate(params, pilot, n_grains, duration) -> tuple[float, dict]:
     state = initial_group_state(p, bed, pilot["placement"], n_grains, rng)
     tracker = Tracker(p, bed, clear_water_profile(p), state)
     tracker.set_launch_sample(pilot["u_out"], pilot["v_out"])
-    tracker.run(tracker.steps_for(0.2), layout.STAGE_GROUP)  # let the initial placement settle
+    tracker.run(tracker.steps_for(0.2), records.STAGE_GROUP)  # let the initial placement settle
     steps = tracker.steps_for(duration)
     started = time.perf_counter()
     cpu_started = time.process_time()
-    tracker.run(steps, layout.STAGE_GROUP)
+    tracker.run(steps, records.STAGE_GROUP)
     elapsed = time.perf_counter() - started
     cpu = time.process_time() - cpu_started
     return n_grains * steps / elapsed, dict(
@@ -265,15 +266,14 @@ def group_and_scaling(args, only, figures) -> None:
         f"{figures['group_stage_grain_seconds_per_cpu_second']:.0f} grain-s per CPU-s"
     )
     hops = result.pilot.tracker.hop_records()
-    salt = hops[
-        (hops[:, layout.H_STAGE] == layout.STAGE_PILOT) & (hops[:, layout.H_HEIGHT] >= 0.1 * params.grain_diameter)
-    ]
+    salt = hops[(records.hop_stage(hops) == records.STAGE_PILOT) & saltation_mask(hops, params)]
+    u_out, v_out = records.rebound_velocity(salt)
     pilot = dict(
         # what the placement of the grains reads: the pilot's statistics (an older engine: its tracker)
         placement=getattr(result.pilot, "statistics", result.pilot.tracker),
         grains_per_area=result.grains_per_area,
-        u_out=salt[:, layout.H_U_OUT],
-        v_out=salt[:, layout.H_V_OUT],
+        u_out=u_out,
+        v_out=v_out,
     )
     # the same group stage in CPU time (a shared machine's load does not enter): the figure
     cpu_runs = [group_rate(params, pilot, group.tracker.n_grains, args.duration)[1] for _ in range(args.repeats)]

@@ -32,16 +32,15 @@ import yaml  # noqa: E402
 from saltation import RunParameters  # noqa: E402
 from saltation.analysis.solid_fraction import bed_top_layer_centres  # noqa: E402
 from saltation.coupling import run_coupled  # noqa: E402
-from saltation.flow.mixed_flow import solve_grain_aware_mixed_flow  # noqa: E402
+from saltation.flow.fluid_closures import solve_grain_aware_mixed_flow  # noqa: E402
 from saltation.flow.profile import clear_water_profile  # noqa: E402
 from saltation.parameters import FLUID_CLOSURES  # noqa: E402
 from saltation.physics.transport_rate import meyer_peter_muller  # noqa: E402
+from saltation.study_config import coupled_engine_values, study_engine_values  # noqa: E402
 
 CONFIG = Path(__file__).resolve().parents[1] / "config.yaml"
 # dt: the turbulent fluctuations need a shorter first step (the check of RunParameters at tau* = 0.5)
 OPTIONS = {"paper": {}, "turb+lift": dict(turbulence="eddy_interaction", lift_coefficient=0.2, dt=1.2e-4)}
-ENGINE_SECTIONS = ("physics", "extensions", "geometry", "hops", "numerics")
-NOT_ENGINE = ("seeds", "numerics")  # keys of config.yaml's mixed_flow section that are the workflow's
 
 
 def fernandez_luque_van_beek(shields, critical_shields) -> float:
@@ -55,12 +54,8 @@ def wong_parker(shields) -> float:
 
 
 def study_parameters(config, bed, shields, seed, fluid_closure, options) -> RunParameters:
-    values = {}
-    for section in ENGINE_SECTIONS:
-        values.update(config[section])
-    values.update(config["bed_models"][bed])
-    values.update({k: v for k, v in config["mixed_flow"].items() if k not in NOT_ENGINE})
-    values.update(config["mixed_flow"].get("numerics", {}))
+    values = study_engine_values(config, bed)  # as the study flattens it (saltation/study_config.py)
+    values.update(coupled_engine_values(config))
     values.update(OPTIONS[options])
     values.update(bed_model=bed, shields=shields, seed=seed, mixed_flow=True, fluid_closure=fluid_closure)
     return RunParameters.from_dict(values)

@@ -30,9 +30,9 @@ import numpy as np  # noqa: E402
 
 from saltation import RunParameters, simulate  # noqa: E402
 from saltation.analysis.windows import batch_means_standard_error  # noqa: E402
-from saltation.impl import layout  # noqa: E402
+from saltation.impl import records  # noqa: E402
+from saltation.measurements import hop_takeoff_times  # noqa: E402
 from saltation.parameters import ParameterError  # noqa: E402
-from saltation.simulation import hop_takeoff_times  # noqa: E402
 
 LADDER = (2.0e-4, 1.5e-4, 1.0e-4)
 # the options beyond the paper (docs/beyond_the_paper.md) the runs may switch on
@@ -52,12 +52,11 @@ def group_statistics(params):
     result = simulate(params)
     cpu = time.process_time() - cpu_started
     group = result.group
-    salt = group.window_saltations(params)  # the estimation window (analysis/windows.py)
+    salt = group.measurements(params).saltations  # the estimation window (analysis/windows.py)
     takeoff = hop_takeoff_times(salt)
-    length = salt[:, layout.H_LENGTH]
-    height = salt[:, layout.H_HEIGHT]
-    u_in = salt[:, layout.H_U_IN]
-    v_in = salt[:, layout.H_V_IN]
+    length = records.hop_length(salt)
+    height = records.hop_height(salt)
+    u_in, v_in = records.impact_velocity(salt)
     return dict(
         u_in=u_in.mean(),
         u_in_se=batch_means_standard_error(u_in, takeoff),

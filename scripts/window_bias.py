@@ -21,8 +21,8 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 from saltation import RunParameters, simulate  # noqa: E402
-from saltation.impl import layout  # noqa: E402
-from saltation.simulation import saltation_mask  # noqa: E402
+from saltation.impl import records  # noqa: E402
+from saltation.measurements import saltation_mask  # noqa: E402
 
 POINTS = [("regular", 0.5), ("irregular", 0.23), ("temporarily_set", 0.1)]
 LENGTHS = {
@@ -34,13 +34,13 @@ LENGTHS = {
 def run_means(bed, shields, seed, numerics):
     params = RunParameters.from_dict(dict(bed_model=bed, shields=shields, seed=seed, **numerics))
     group = simulate(params).group
-    window = group.window_saltations(params)
+    window = group.measurements(params).saltations
     every = group.tracker.hop_records()
     every = every[saltation_mask(every, params)]
     d = params.grain_diameter
     return {
-        "window": (window[:, layout.H_LENGTH].mean() / d, window[:, layout.H_HEIGHT].mean() / d, len(window)),
-        "from_zero": (every[:, layout.H_LENGTH].mean() / d, every[:, layout.H_HEIGHT].mean() / d, len(every)),
+        "window": (records.hop_length(window).mean() / d, records.hop_height(window).mean() / d, len(window)),
+        "from_zero": (records.hop_length(every).mean() / d, records.hop_height(every).mean() / d, len(every)),
         "window_start": group.window_start,
         "window_end": group.window_end,
         "censored": group.censored_hops,

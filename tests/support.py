@@ -51,7 +51,7 @@ def tracker_for(bed_model, positions, **overrides):
 def move(tracker, i, start, end, u_start, u_end, stage=layout.STAGE_PILOT, t0=0.0):
     """One move of grain i from ``start`` to ``end`` over DT from t0, with its bed contacts."""
     t = tracker
-    move_with_bed_contacts(t.state, i, (*start, *u_start), (*end, *u_end), t0, DT, stage, t.world, t.records)
+    move_with_bed_contacts(t.state, i, (*start, *u_start), (*end, *u_end), t0, DT, stage, t.world, t.records, None)
 
 
 def default_sigint() -> None:

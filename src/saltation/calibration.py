@@ -35,7 +35,6 @@ from pathlib import Path
 import numpy as np
 
 from . import run_quality
-from .impl import layout
 from .parameters import ParameterError, RunParameters
 from .simulation import simulate
 
@@ -230,28 +229,26 @@ def predictions(base: RunParameters, e: float, f: float, shields: list[float], s
         tau, seed = case
         params = base.replace(shields=tau, seed=seed, bed_restitution_tangential=e, bed_restitution_normal=f)
         group = simulate(params).group
-        salt = group.window_saltations(params)
+        measured = group.measurements(params)
         d = params.grain_diameter
         u_star = params.friction_velocity
         edges = group.statistics.height_edges / d
-        nan = float("nan")
-        hops = len(group.window_hops())
-        micro_hops = 1 - len(salt) / max(1, hops)
-        flags = run_quality.stage_flags(len(salt), params.group_target_saltations, group.converged, micro_hops)
+        saltations = measured.n_saltations
+        flags = run_quality.stage_flags(
+            saltations, params.group_target_saltations, group.converged, measured.micro_hop_fraction
+        )
         return dict(
             run=dict(
                 shields=tau,
                 seed=seed,
                 group_simulated_time=float(group.window_end),
-                saltations=len(salt),
+                saltations=saltations,
                 quality_flags=run_quality.flag_names(flags),
             ),
-            mean_length=float(salt[:, layout.H_LENGTH].mean() / d) if len(salt) else nan,
-            mean_height=float(salt[:, layout.H_HEIGHT].mean() / d) if len(salt) else nan,
+            mean_length=measured.mean("length") / d,
+            mean_height=measured.mean("height") / d,
             mean_grain_velocity=group.statistics.mean_particle_velocity() / u_star,
-            mean_hop_velocity=float(np.mean(salt[:, layout.H_LENGTH] / salt[:, layout.H_DURATION]) / u_star)
-            if len(salt)
-            else nan,
+            mean_hop_velocity=measured.mean_hop_velocity() / u_star,
             density_centres=0.5 * (edges[:-1] + edges[1:]),
             existence_density=group.statistics.existence_density() * d,
         )

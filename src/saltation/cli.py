@@ -19,11 +19,7 @@ import yaml
 from . import ParameterError, RunParameters, __version__
 from .output.atomic import DiskFullError
 from .parameters import BED_MODELS, PARAMETER_DOCS, parameter_specs
-
-# The sections of the study's config.yaml that hold engine parameters (parameter_schema.CONFIG_SECTIONS),
-# and the one with a block per bed model: ``--config config.yaml`` takes its engine part.
-STUDY_ENGINE_SECTIONS = ("physics", "extensions", "geometry", "hops", "numerics")
-STUDY_BED_SECTION = "bed_models"
+from .study_config import is_study_config, study_engine_values
 
 EXIT_BAD_INPUT = 2
 # a run-time failure that no input could have avoided (the disk filled while the output was written),
@@ -201,31 +197,10 @@ def load_parameters(args) -> RunParameters:
     return RunParameters.from_dict(values)
 
 
-def is_study_config(loaded: dict) -> bool:
-    """The study's config.yaml (sections of parameters) rather than a flat file of parameters."""
-    return any(isinstance(loaded.get(k), dict) for k in (*STUDY_ENGINE_SECTIONS, STUDY_BED_SECTION))
-
-
 def study_engine_parameters(loaded: dict, path, bed: str | None) -> dict:
-    """The engine part of a study config: its engine sections flattened, and the block of the bed
-    model the run uses (--bed, or the default). The study's own keys (sweep, figures, ...) are left out."""
-    values: dict = {}
-    for section in STUDY_ENGINE_SECTIONS:
-        block = loaded.get(section, {})
-        if not isinstance(block, dict):
-            raise ParameterError("config", f"{path}: section '{section}' must be a mapping of parameters")
-        values.update(block)
-    bed = bed or RunParameters.__dataclass_fields__["bed_model"].default
-    beds = loaded.get(STUDY_BED_SECTION, {})
-    block = beds.get(bed, {}) if isinstance(beds, dict) else {}
-    if not isinstance(block, dict):
-        raise ParameterError("config", f"{path}: section '{STUDY_BED_SECTION}.{bed}' must be a mapping of parameters")
-    values.update(block)
-    # the fluid is every run's in the study (workflow/rules/common.smk), though its key sits with the coupling
-    mixed = loaded.get("mixed_flow", {})
-    if isinstance(mixed, dict) and "fluid_density" in mixed:
-        values["fluid_density"] = mixed["fluid_density"]
-    return values
+    """The engine part of a study config (``--config config.yaml``) for the bed model the run uses
+    (--bed, or the default), flattened as the study flattens it (study_config.py)."""
+    return study_engine_values(loaded, bed or RunParameters.__dataclass_fields__["bed_model"].default, path)
 
 
 class ProgressBar:

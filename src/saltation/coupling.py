@@ -1,6 +1,7 @@
 """Two-way coupling of the grains and the flow (docs/model.md §15): iterate flow → grains → F_p → flow,
-with under-relaxation, and let a closure (closures.py) set the number of moving grains, until the
-flow the grains ran in solves the momentum balance of their own drag and the closure balances.
+with under-relaxation, and let a grain-count closure (grain_count_closures/) set the number of moving
+grains, until the flow the grains ran in solves the momentum balance of their own drag and the
+closure balances (the readings of docs/model.md §17.22-23: common random numbers, convergence).
 
 Each iteration is a whole run (pilot and group stage) with the same seed, so that the iterates
 differ by the flow and the grain count and not by the draw of random numbers (common random numbers
@@ -25,21 +26,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .analysis.momentum_budget import momentum_budget
-from .closures import CountSearch, closure_balance, imbalance
-from .flow.mixed_flow import MixedFlowSolution, solve_mixed_flow_of_run
+from .count_search import CountSearch
+from .flow.fluid_closures import solve_mixed_flow_of_run
+from .flow.mixed_flow import MixedFlowSolution
 from .flow.profile import FlowProfile, clear_water_profile
-from .impl import layout
+from .grain_count_closures import CLOSURES, closure_balance, imbalance
+from .measurements import HISTORY_MEANS
 from .simulation import SimulationResult, simulate
-
-# the statistics whose mixed-flow / clear-water ratio the study reports (Fig. 12)
-HISTORY_MEANS = {
-    "mean_length": layout.H_LENGTH,
-    "mean_height": layout.H_HEIGHT,
-    "mean_u_in": layout.H_U_IN,
-    "mean_v_in": layout.H_V_IN,
-    "mean_u_out": layout.H_U_OUT,
-    "mean_v_out": layout.H_V_OUT,
-}
 
 
 @dataclass
@@ -62,20 +55,21 @@ def drag_of(result: SimulationResult):
 
 
 def window_means(result: SimulationResult) -> dict:
-    salt = result.group.window_saltations(result.params)
-    return {key: float(salt[:, column].mean()) if len(salt) else float("nan") for key, column in HISTORY_MEANS.items()}
+    """The saltation means whose mixed-flow / clear-water ratio the study reports (Fig. 12)."""
+    return result.group.measurements(result.params).means(HISTORY_MEANS)
 
 
 def iteration_record(iteration, result, flow, solution, balance, params) -> dict:
     ustar = params.friction_velocity
     budget = momentum_budget(result.group.statistics, params)
+    measured = result.group.measurements(params)
     return dict(
         iteration=iteration,
         change=float(np.max(np.abs(solution.profile.velocity - flow.velocity)) / ustar),
         bed_shear_fraction=solution.fluid_share_at_bed,
         fluid_bed_shear_fraction=solution.fluid_shear_at_bed / (params.fluid_density * ustar**2),
         min_fluid_shear=float(np.min(solution.fluid_shear)),
-        saltations=len(result.group.window_saltations(params)),
+        saltations=measured.n_saltations,
         n_grains=result.n_grains,
         grains_per_area=result.grains_per_area,
         balance_ratio=balance["ratio"],
@@ -86,7 +80,7 @@ def iteration_record(iteration, result, flow, solution, balance, params) -> dict
         particle_velocity_over_ustar=budget["particle_velocity_over_ustar"],
         transport_rate_over_mpm=budget["transport_rate_over_mpm"],
         wall_time=result.group.wall_time if iteration > 1 else result.wall_time,
-        **window_means(result),
+        **measured.means(HISTORY_MEANS),
     )
 
 
@@ -118,7 +112,7 @@ def relaxed_flow(flow: FlowProfile, solution: FlowProfile, relaxation: float, pa
 # a closure may ask for up to this many times the clear-water Meyer-Peter & Mueller count
 LARGEST_COUNT_FACTOR = 8
 # The count moves by (wanted / found)^COUNT_STEP per iteration (the grains' drag is about proportional
-# to their number); the step halves whenever the balance overshoots (closures.CountSearch).
+# to their number); the step halves whenever the balance overshoots (count_search.CountSearch).
 COUNT_STEP = 1.0
 # An iteration whose change grew over the last one's halves the relaxation (down to MIN_RELAXATION):
 # the grains' response to the flow can overshoot (a rattling and a saltating state taking turns), and a
@@ -250,7 +244,7 @@ def run_coupled(params, progress=None) -> CoupledResult:
         if len(history) > 2 and record["change"] > STALL * history[-2]["change"]:
             relaxation = max(MIN_RELAXATION, 0.5 * relaxation)  # no progress: the grains' response overshoots
         flow = relaxed_flow(flow, solution.profile, relaxation, params)
-        if params.coupling_closure != "fixed_mpm" and not balanced:
+        if not CLOSURES[params.coupling_closure].FIXED_COUNT and not balanced:
             # a count that balances within the tolerance is kept, so that the flow can settle on it (the
             # grains' drag saturates as they crowd: a flat balance would otherwise let the count drift)
             search.update(balance["ratio"], settled=iteration > 1 and nearly)

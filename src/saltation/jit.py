@@ -70,6 +70,15 @@ def kernel(function):
     return numba.njit(**JIT_FLAGS)(function)
 
 
+def kernel_inlined(function):
+    """Decorator: the project's flags, the kernel's body copied into each caller by numba itself
+    (``inline="always"``), so that LLVM optimises it with the caller's arithmetic as one function,
+    as if it were written out there. fastmath lets LLVM reassociate across the whole function, so a
+    piece of arithmetic moved out of a kernel into an ordinary callee may round differently; inlined
+    it keeps its bits (impl/integrator.py: RK4's stages, shared by both steps)."""
+    return numba.njit(inline="always", **JIT_FLAGS)(function)
+
+
 EXACT_JIT_FLAGS = dict(JIT_FLAGS, fastmath=False)
 
 

@@ -11,14 +11,7 @@ from __future__ import annotations
 import dataclasses
 
 from .parameters import BED_MODELS, RunParameters, parameter_specs, parameters_of_section
-
-CONFIG_SECTIONS = (
-    "physics",
-    "extensions",
-    "geometry",
-    "hops",
-    "numerics",
-)  # whole config sections of engine parameters
+from .study_config import ENGINE_SECTIONS
 
 
 def parameter_schema(name: str) -> dict:
@@ -55,7 +48,7 @@ def section_schema(names: list[str], required: bool = True) -> dict:
 def engine_schema() -> dict:
     numeric = [name for name, spec in parameter_specs().items() if spec.section != "run"]
     defs: dict = {"parameters": {name: parameter_schema(name) for name in numeric}}
-    for section in CONFIG_SECTIONS:
+    for section in ENGINE_SECTIONS:
         defs[section] = section_schema(parameters_of_section(section))
     defs["numerics_overrides"] = section_schema(parameters_of_section("numerics"), required=False)
     for bed in BED_MODELS:

@@ -7,7 +7,7 @@ part of the workflow's config schema (``parameter_schema.py``).
 
 The keys are the ones ``config.yaml`` uses (flat, snake_case). Lengths that scale with the grain are
 given as ratios to the diameter (suffix ``_over_d``); everything else is SI. Defaults are those of
-the model's specification (docs/model.md) and the readings it fixes.
+the model's specification (docs/model.md) and the readings it fixes (docs/model.md §17.2, 26).
 
 This module imports neither numba nor numpy: the CLI and the workflow check parameters without
 loading the engine.
@@ -25,14 +25,17 @@ from typing import Any
 from . import resources
 
 BED_MODELS = ("temporarily_set", "regular", "irregular")
-# How the coupled (mixed-flow) runs set the number of moving grains (coupling/closures.py).
+# How the coupled (mixed-flow) runs set the number of moving grains: one module each in grain_count_closures/,
+# which checks itself against this tuple.
 GRAIN_COUNT_CLOSURES = ("fixed_mpm", "owen_bagnold", "pickup_deposition", "pahtz_duran")
 # When the coupling iteration stops (coupling.py): on one iteration's change (the rule of the first
 # studies) or on the mean residual of the last full-length iterations, which knows their noise.
 COUPLING_STOPPING_RULES = ("last_change", "noise_aware")
-# How the mixed flow closes the fluid stress (flow/mixed_flow.py, flow/fluid_closures.py).
+# How the mixed flow closes the fluid stress: one module each in flow/fluid_closures/, which checks itself
+# against this tuple.
 FLUID_CLOSURES = ("prandtl_wall", "li_sawamoto", "duran_andreotti_claudin")
-# The readings of the irregular bed's garbled eqs. (1)-(3) (beds/irregular.py, docs/model.md §7, §17).
+# The readings of the irregular bed's garbled eq. (1): one module each in beds/bed_height_readings/, which
+# checks itself against this tuple (docs/model.md §7, §17.5).
 IRREGULAR_BED_READINGS = (
     "absolute_redrawn",
     "uniform_increment",
@@ -50,6 +53,7 @@ TABLE2_RESTITUTION = {
 # The config sections of the workflow (config.yaml) that the engine parameters are grouped in.
 # "run" parameters are set by the workflow per job (bed model, Shields number, seed, flags);
 # "bed_model" parameters live under bed_models.<bed> for the bed models listed in ``beds``.
+# The one list of them: study_config.py and the config schema derive theirs from it.
 SECTIONS = ("run", "physics", "extensions", "geometry", "hops", "bed_model", "numerics", "mixed_flow")
 TURBULENCE_MODELS = ("none", "eddy_interaction")
 INTEGRATORS = ("fixed_rk4", "adaptive")
@@ -1093,6 +1097,10 @@ class RunParameters:
     @property
     def submerged_specific_gravity(self) -> float:  # R = s - 1
         return self.specific_gravity - 1.0
+
+    @property
+    def grain_volume(self) -> float:  # V = A3 d^3, the one volume of a grain of any shape
+        return self.shape_factor_3d * self.grain_diameter**3
 
     def mpm_grains_per_area(self, mean_grain_velocity: float) -> float:
         """Moving grains per unit bed area that Meyer-Peter & Müller's rate asks for at this mean

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .analysis.momentum_budget import transport_rate
 from .calibration import BOUNDS_WET
-from .impl import layout
 from .parameters import ParameterError, RunParameters
 from .simulation import simulate
 
@@ -81,20 +81,22 @@ def problem(names: list[str], ranges: dict | None = None) -> dict:
 
 
 def run_outputs(params: RunParameters) -> dict:
-    """The design's outputs of one run (an output without saltations is 0: no saltation, no hop)."""
+    """The design's outputs of one run."""
     result = simulate(params)
     group = result.group
-    salt = group.window_saltations(params)
-    hops = group.window_hops()
+    measured = group.measurements(params)
     d = params.grain_diameter
     u_p = group.statistics.mean_particle_velocity()
-    volume = math.pi * d**3 / 6
-    q = result.n_grains * volume * u_p / (params.domain_length * params.slice_width)
+    q = transport_rate(result.n_grains, u_p, params)  # the group's own count, not its time average
+    # A run without saltations measured no length or height (NaN), but SALib's indices need a number
+    # from every sample: such a run counts as hops of length and height 0 (no saltation, no hop).
+    mean_length = measured.mean("length") if measured.n_saltations else 0.0
+    mean_height = measured.mean("height") if measured.n_saltations else 0.0
     return dict(
         grain_velocity=u_p / params.friction_velocity,
-        mean_length=float(salt[:, layout.H_LENGTH].mean() / d) if len(salt) else 0.0,
-        mean_height=float(salt[:, layout.H_HEIGHT].mean() / d) if len(salt) else 0.0,
-        micro_hop_fraction=1.0 - len(salt) / max(1, len(hops)),
+        mean_length=mean_length / d,
+        mean_height=mean_height / d,
+        micro_hop_fraction=measured.micro_hop_fraction,
         transport_rate=q / math.sqrt((params.specific_gravity - 1) * params.gravity * d**3),
     )
 

@@ -1,5 +1,6 @@
 """The procedure of docs/model.md §11: pilot stage with one grain, group stage with the Meyer-Peter &
-Müller number of grains, checkpoints and the convergence judgement.
+Müller number of grains, checkpoints and the convergence judgement (its readings: docs/model.md
+§17.13-15).
 
 ``simulate(params)`` returns the stages' trackers (a SimulationResult); ``run.run_simulation``
 turns that into the run's Dataset. Nothing here writes a file, couples the flow or exports.
@@ -14,12 +15,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .analysis.drag_profile import spread_over_grain_height
-from .analysis.windows import burn_in_end, in_window, takeoff_times
+from .analysis.windows import burn_in_end, in_window
 from .beds import Bed, build_bed
 from .flow.profile import FlowProfile, clear_water_profile
-from .impl import layout
+from .impl import records
 from .impl.placement import clear_of_placed
 from .impl.time_loop import seed_engine
+from .measurements import WindowMeasurements, hop_takeoff_times, saltation_mask, window_mean
 from .parameters import ParameterError, RunParameters
 from .physics.transport_rate import number_of_moving_grains
 from .time_weighted import TimeWeighted
@@ -49,17 +51,11 @@ class StageResult:
 
     @property
     def code(self) -> int:
-        return layout.STAGE_PILOT if self.name == "pilot" else layout.STAGE_GROUP
+        return records.STAGE_PILOT if self.name == "pilot" else records.STAGE_GROUP
 
-    def window_hops(self) -> np.ndarray:
-        """The hop records of this stage that took off inside its estimation window."""
-        hops = self.tracker.hop_records()
-        hops = hops[hops[:, layout.H_STAGE] == self.code]
-        return hops[in_window(hop_takeoff_times(hops), self.window_start, self.window_end)]
-
-    def window_saltations(self, params) -> np.ndarray:
-        hops = self.window_hops()
-        return hops[saltation_mask(hops, params)]
+    def measurements(self, params) -> WindowMeasurements:
+        """The hops of this stage that took off inside its estimation window, and their statistics."""
+        return WindowMeasurements.of_stage(self, params)
 
     def drag_profile(self, params) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(edges, F_p binned at the grain centres, F_p spread over each grain's height) of the
@@ -81,14 +77,6 @@ class SimulationResult:
     grains_per_area: float
     n_grains: int
     wall_time: float
-
-
-def saltation_mask(hops: np.ndarray, params) -> np.ndarray:
-    return hops[:, layout.H_HEIGHT] >= params.min_hop_height_over_d * params.grain_diameter
-
-
-def hop_takeoff_times(hops: np.ndarray) -> np.ndarray:
-    return takeoff_times(hops[:, layout.H_LANDING_T], hops[:, layout.H_DURATION])
 
 
 def simulate(
@@ -147,7 +135,7 @@ def run_pilot(params, bed: Bed, flow: FlowProfile, rng, progress=None) -> StageR
     max_steps = tracker.steps_for(params.pilot_max_time)
     chunk = tracker.steps_for(params.checkpoint_interval)
     while len(tracker.hop_records()) < params.pilot_spinup_hops and tracker.steps < max_steps:
-        tracker.run(tracker.steps_for(SPINUP_CHUNK), layout.STAGE_SPINUP)
+        tracker.run(tracker.steps_for(SPINUP_CHUNK), records.STAGE_SPINUP)
     tracker.reset_statistics()
     spinup_end = tracker.time
     stop_reason = "time limit"
@@ -157,15 +145,16 @@ def run_pilot(params, bed: Bed, flow: FlowProfile, rng, progress=None) -> StageR
     u_out, v_out = [], []
     n_salt = 0
     while tracker.steps < max_steps:
-        tracker.run(min(chunk, max_steps - tracker.steps), layout.STAGE_PILOT)
+        tracker.run(min(chunk, max_steps - tracker.steps), records.STAGE_PILOT)
         hops = tracker.hop_records()
         new = hops[seen:]
         seen = len(hops)
-        new = new[(new[:, layout.H_STAGE] == layout.STAGE_PILOT) & (hop_takeoff_times(new) >= spinup_end)]
+        new = new[(records.hop_stage(new) == records.STAGE_PILOT) & (hop_takeoff_times(new) >= spinup_end)]
         new = new[saltation_mask(new, params)]
         if len(new):
-            u_out.append(new[:, layout.H_U_OUT])
-            v_out.append(new[:, layout.H_V_OUT])
+            rebound_u, rebound_v = records.rebound_velocity(new)
+            u_out.append(rebound_u)
+            v_out.append(rebound_v)
             n_salt += len(new)
             u_out, v_out = [np.concatenate(u_out)], [np.concatenate(v_out)]
             tracker.set_launch_sample(u_out[0], v_out[0])
@@ -288,11 +277,9 @@ def window_means(hops: np.ndarray, checkpoints: np.ndarray, params) -> tuple[flo
     start, saltations, mean length, mean height) of hops landed by now (analysis/windows.py)."""
     salt = hops[saltation_mask(hops, params)]
     takeoff = hop_takeoff_times(salt)
-    start = burn_in_end(takeoff, [salt[:, layout.H_LENGTH], salt[:, layout.H_HEIGHT]], checkpoints)
+    start = burn_in_end(takeoff, [records.hop_length(salt), records.hop_height(salt)], checkpoints)
     salt = salt[takeoff >= start]
-    if len(salt) == 0:
-        return start, 0, float("nan"), float("nan")
-    return start, len(salt), float(salt[:, layout.H_LENGTH].mean()), float(salt[:, layout.H_HEIGHT].mean())
+    return start, len(salt), window_mean(records.hop_length(salt)), window_mean(records.hop_height(salt))
 
 
 def has_converged(trace: list, params) -> bool:
@@ -312,8 +299,7 @@ def has_converged(trace: list, params) -> bool:
 def hops_in_flight_since(tracker: Tracker, start: float, end: float) -> int:
     """Grains whose current hop took off in [start, end) and has not landed yet."""
     state = tracker.state
-    flying = state[:, layout.HAS_TAKEOFF] == 1.0
-    return int(np.sum(flying & in_window(state[:, layout.TAKEOFF_T], start, end)))
+    return int(np.sum(records.in_flight(state) & in_window(records.current_takeoff_time(state), start, end)))
 
 
 def run_group(
@@ -325,8 +311,7 @@ def run_group(
     if initial is None:
         initial = initial_group_state(params, bed, pilot.statistics, n_grains, rng)
     tracker = Tracker(params, bed, flow, initial)
-    salt = pilot.window_saltations(params)
-    tracker.set_launch_sample(salt[:, layout.H_U_OUT], salt[:, layout.H_V_OUT])
+    tracker.set_launch_sample(*records.rebound_velocity(pilot.measurements(params).saltations))
     trace = []
     snapshots = [tracker.snapshot()]
     checkpoints = [0.0]
@@ -335,7 +320,7 @@ def run_group(
     max_steps = tracker.steps_for(params.group_max_time)
     chunk = tracker.steps_for(params.checkpoint_interval)
     while tracker.steps < max_steps:
-        tracker.run(min(chunk, max_steps - tracker.steps), layout.STAGE_GROUP)
+        tracker.run(min(chunk, max_steps - tracker.steps), records.STAGE_GROUP)
         snapshots.append(tracker.snapshot())
         checkpoints.append(tracker.time)
         start, n_salt, mean_length, mean_height = window_means(tracker.hop_records(), np.array(checkpoints), params)
@@ -362,14 +347,15 @@ def run_group(
     drain_chunk = tracker.steps_for(DRAIN_CHUNK)
     drained = 0
     while drained < drain_steps and hops_in_flight_since(tracker, 0.0, window_end):
-        tracker.run(min(drain_chunk, drain_steps - drained), layout.STAGE_GROUP)
+        tracker.run(min(drain_chunk, drain_steps - drained), records.STAGE_GROUP)
         drained += min(drain_chunk, drain_steps - drained)
     edges = np.array(checkpoints)
     hops = tracker.hop_records()
     salt = hops[saltation_mask(hops, params)]
     takeoff = hop_takeoff_times(salt)
     keep = takeoff < window_end
-    start = burn_in_end(takeoff[keep], [salt[keep, layout.H_LENGTH], salt[keep, layout.H_HEIGHT]], edges)
+    kept = salt[keep]
+    start = burn_in_end(takeoff[keep], [records.hop_length(kept), records.hop_height(kept)], edges)
     statistics = snapshots[-1] - snapshots[int(np.searchsorted(edges, start))]
     return StageResult(
         "group",

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .impl import layout
+from .impl import records
 
 
 @dataclass(frozen=True)
@@ -24,9 +24,9 @@ class TimeWeighted:
     time_in_bin: np.ndarray  # grain-time per height bin [s]
     u_time_in_bin: np.ndarray  # its streamwise-velocity integral [m]
     drag_time_in_bin: np.ndarray  # drag / fluid density integrated over time, per drag bin [m4 s-1]
-    totals: np.ndarray  # layout.T_* totals
-    counters: np.ndarray  # layout.C_* event counts (bed contacts, collisions, depositions, ...)
-    # layout.M_* totals of the momentum budget (Records.momentum) and the sum of the moving grains'
+    totals: np.ndarray  # the kernels' time-weighted totals (impl/records.py reads them)
+    counters: np.ndarray  # event counts by records.COUNTER_NAMES (bed contacts, collisions, depositions, ...)
+    # the totals by records.MOMENTUM_NAMES of the momentum budget (Records.momentum) and the sum of the moving grains'
     # streamwise velocities at the snapshot (its difference: the change of their stored momentum)
     momentum: np.ndarray = None
     grain_velocity_sum: float = 0.0
@@ -50,7 +50,7 @@ class TimeWeighted:
         """Depositions per unit time over the window, all grains together [s-1]."""
         if self.duration <= 0:
             return float("nan")
-        return float(self.counters[layout.C_DEPOSITIONS] / self.duration)
+        return float(records.depositions(self.counters) / self.duration)
 
     def existence_density(self) -> np.ndarray:
         """Probability density of the centre height over the bins (integral 1 over the binned range)."""
@@ -75,25 +75,27 @@ class TimeWeighted:
         take from the flow's momentum (all grains, in the bins or not)."""
         if self.duration <= 0:
             return float("nan")
-        return float(fluid_density * self.totals[layout.T_DRAG_TIME] / (self.duration * bed_area))
+        return float(fluid_density * records.drag_time(self.totals) / (self.duration * bed_area))
 
     def momentum_sums(self) -> dict:
-        """The momentum budget's velocity sums over the window by name (layout.MOMENTUM_NAMES) [m s-1];
+        """The momentum budget's velocity sums over the window by name (records.MOMENTUM_NAMES) [m s-1];
         empty without them."""
         if self.momentum is None:
             return {}
-        return {name: float(self.momentum[k]) for k, name in enumerate(layout.MOMENTUM_NAMES)}
+        return records.momentum_sums(self.momentum)
 
     def mean_particle_velocity(self) -> float:
-        t = self.totals[layout.T_TIME]
-        return float(self.totals[layout.T_U_TIME] / t) if t > 0 else float("nan")
+        t = records.grain_time(self.totals)
+        return float(records.velocity_time(self.totals) / t) if t > 0 else float("nan")
 
     def mean_grains(self) -> float:
         """Time-averaged number of grains (grain-time over time)."""
-        return float(self.totals[layout.T_TIME] / self.duration) if self.duration > 0 else float("nan")
+        return float(records.grain_time(self.totals) / self.duration) if self.duration > 0 else float("nan")
 
     def fraction_outside_bins(self) -> tuple[float, float]:
-        t = self.totals[layout.T_TIME]
+        t = records.grain_time(self.totals)
         if t <= 0:
             return 0.0, 0.0
-        return float(self.totals[layout.T_BELOW] / t), float(self.totals[layout.T_ABOVE] / t)
+        return float(records.grain_time_below_bins(self.totals) / t), float(
+            records.grain_time_above_bins(self.totals) / t
+        )

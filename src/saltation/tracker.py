@@ -1,5 +1,8 @@
 """A set of grains moving over one bed in one flow: the arrays the kernels work on, and their
-draining into Python records between kernel calls."""
+draining into Python records between kernel calls.
+
+The Python face of the kernels' state, so the one module outside impl/ that builds and reads their
+arrays by impl/layout.py's columns; everything else reads the records through impl/records.py."""
 
 from __future__ import annotations
 
@@ -8,7 +11,6 @@ import numpy as np
 from .beds.bed import Bed
 from .flow.profile import FlowProfile, kernel_tables
 from .impl import layout
-from .impl.adaptive_loop import advance_adaptive
 from .impl.neighbours import number_of_cells
 from .impl.time_loop import advance
 from .time_weighted import TimeWeighted
@@ -51,7 +53,7 @@ def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
         drag_bins_origin=float(-round(1.0 / params.height_bin_over_d) * (params.height_bin_over_d * d)),
         # above this centre height no bed contact is possible (quick rejection in the hot loop)
         bed_reach_top=float((bed.grains_y.max() if bed.is_stored else bed.collision_level) + d),
-        grain_volume=float(params.shape_factor_3d * d**3),
+        grain_volume=float(params.grain_volume),
         # bed contacts of one move closer than the fixed step after a take-off are one contact event
         # (the adaptive step's long moves; impl/bed_contact.py)
         contact_event_gap=float(params.dt),
@@ -61,6 +63,19 @@ def kernel_constants(params, bed: Bed) -> layout.KernelConstants:
 def lift_option(params) -> layout.Lift | None:
     """The lift option's kernel bundle, None when it is off (C_L = 0, the paper)."""
     return layout.Lift(float(params.lift_coefficient)) if params.lift_coefficient > 0 else None
+
+
+def adaptive_control(params) -> layout.AdaptiveControl | None:
+    """The adaptive step's control, None with the fixed step (numba compiles the time loop once for
+    each, as for an option)."""
+    if params.integrator != "adaptive":
+        return None
+    return layout.AdaptiveControl(
+        float(params.adaptive_tolerance),
+        float(params.adaptive_max_step),
+        float(params.adaptive_max_displacement_over_d * params.grain_diameter),
+        float(params.dt),
+    )
 
 
 def wet_restitution_option(params) -> layout.WetRestitution | None:
@@ -117,14 +132,8 @@ class Tracker:
             wet_restitution_option(params),
         )
         self.steps = 0  # in units of dt: the driver's clock (the adaptive steps land on its multiples)
-        self.adaptive = getattr(params, "integrator", "fixed_rk4") == "adaptive"
-        self.control = layout.AdaptiveControl(
-            float(getattr(params, "adaptive_tolerance", 1e-4)),
-            float(getattr(params, "adaptive_max_step", params.dt)),
-            float(getattr(params, "adaptive_max_displacement_over_d", 0.1) * params.grain_diameter),
-            float(params.dt),
-        )
-        self._next_step = float(params.dt)
+        self.control = adaptive_control(params)
+        self._next_step = float(params.dt)  # the adaptive step's next step
         self._hop_chunks: list[np.ndarray] = []
         self._virtual_chunks: list[np.ndarray] = []
         self.reset_statistics()
@@ -163,31 +172,19 @@ class Tracker:
     def run(self, n_steps: int, stage: int) -> None:
         """Advance by ``n_steps`` time steps of dt (the adaptive integrator: by that time, in its own
         steps), draining the record buffers as needed."""
-        if self.adaptive:
-            self._run_adaptive(int(n_steps), stage)
-            return
         dt = self.params.dt
-        todo = int(n_steps)
-        while todo > 0:
-            done = advance(self.state, todo, self.time, dt, stage, self.world, self.records, self.stats, self.cells)
-            assert done > 0 or self.counters[layout.C_HOPS] or self.counters[layout.C_VIRTUAL], "buffers hold no step"
-            todo -= done
-            self.steps += done
-            self._drain()
-        if self.counters[layout.C_DROPPED]:
-            raise RuntimeError(
-                f"{int(self.counters[layout.C_DROPPED])} records did not fit their buffers; "
-                "the statistics of this run would be incomplete"
-            )
-
-    def _run_adaptive(self, n_steps: int, stage: int) -> None:
-        t = self.time
-        target = (self.steps + n_steps) * self.params.dt
-        while t < target:
-            t, self._next_step, done = advance_adaptive(
+        start = self.steps
+        target = (start + n_steps) * dt
+        t, done = self.time, 0
+        while done < n_steps if self.control is None else t < target:
+            # the fixed step's clock is its count of steps (the kernel's k-th step is at t_start + k dt),
+            # the adaptive step's the time it reached
+            t_start = (start + done) * dt if self.control is None else t
+            t, self._next_step, taken = advance(
                 self.state,
-                t,
+                t_start,
                 target,
+                n_steps - done,
                 self._next_step,
                 stage,
                 self.world,
@@ -196,9 +193,10 @@ class Tracker:
                 self.cells,
                 self.control,
             )
-            assert done > 0 or self.counters[layout.C_HOPS] or self.counters[layout.C_VIRTUAL], "buffers hold no step"
+            assert taken > 0 or self.counters[layout.C_HOPS] or self.counters[layout.C_VIRTUAL], "buffers hold no step"
+            done += taken
             self._drain()
-        self.steps += n_steps
+        self.steps = start + n_steps
         self._check_dropped()
 
     @property

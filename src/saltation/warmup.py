@@ -3,7 +3,9 @@ on-disk cache serves all later processes: the workflow's compile rule runs this 
 
 The kernels are compiled once per combination of the options beyond the paper that are on (an
 option that is off reaches them as None, and numba prunes its code), so the cache is warmed for the
-combination a study uses: ``options_in_use`` names it from a run's parameters."""
+combination a study uses: ``options_in_use`` names it from a run's parameters. Each is compiled for
+both integrators, since the time loop is specialised the same way (the adaptive step's control is
+None with the fixed step; impl/time_loop.py)."""
 
 import time
 from collections.abc import Iterable, Mapping

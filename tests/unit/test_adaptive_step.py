@@ -9,8 +9,8 @@ from support import REPO, quick_params
 
 from saltation import simulate
 from saltation.impl import layout
-from saltation.impl.adaptive_loop import spread_along_chord
 from saltation.impl.hermite import hermite_apex
+from saltation.impl.step_statistics import spread_along_chord
 
 
 def load_digest_script():
@@ -87,3 +87,91 @@ def test_the_adaptive_step_finds_as_many_grain_collisions_as_the_fixed_step_on_a
     # assert: the collision rates per grain-second agree within three combined Poisson errors
     assert fixed > 300
     assert abs(rate_adaptive - rate_fixed) < 3 * math.hypot(noise_fixed, noise_adaptive)
+
+
+def test_the_step_with_error_is_the_plain_step_and_its_error_is_third_order():
+    # arrange: a grain rising through the flow near the bed, where the drag changes fast
+    from support import tracker_for
+
+    from saltation.impl.integrator import rk4_step, rk4_step_with_error
+
+    tracker = tracker_for("regular", [[0.0, 0.0, 0.0, 0.0]])
+    flow, consts = tracker.world.flow, tracker.consts
+    start = (0.01, 1.5 * consts.diameter, 0.1, 0.3)
+
+    def step(h):
+        return rk4_step(*start, h, flow, consts, 0.0, 0.0, None), rk4_step_with_error(
+            *start, h, flow, consts, 0.0, 0.0, None
+        )
+
+    # act
+    (plain, with_error), (_, half) = step(2e-3), step(1e-3)
+    # assert: the same stages give the same step (to round-off: fastmath orders the two kernels'
+    # sums differently, 1 ulp apart); the midpoint estimate falls by about 2^3 per halving
+    np.testing.assert_allclose(with_error[:4], plain, rtol=1e-14, atol=0.0)
+    assert with_error[4] > 0.0
+    assert 4.0 < with_error[4] / half[4] < 16.0
+
+
+def test_the_adaptive_control_is_the_parameters_own_and_absent_with_the_fixed_step():
+    # arrange
+    from saltation import RunParameters
+    from saltation.tracker import adaptive_control
+
+    adaptive = RunParameters(integrator="adaptive")
+    # act
+    control, none = adaptive_control(adaptive), adaptive_control(RunParameters(integrator="fixed_rk4"))
+    # assert: every value from parameters.py's defaults (no second default in the tracker)
+    assert none is None
+    assert control == layout.AdaptiveControl(
+        adaptive.adaptive_tolerance,
+        adaptive.adaptive_max_step,
+        adaptive.adaptive_max_displacement_over_d * adaptive.grain_diameter,
+        adaptive.dt,
+    )
+
+
+def test_the_step_length_keeps_the_fastest_grain_within_its_displacement_and_lands_on_the_checkpoint():
+    # arrange: one grain at 1 m/s; at most 1 mm per step, steps of 0.1 to 2 ms
+    from saltation.impl.adaptive_step import step_length
+
+    state = np.zeros((2, layout.N_STATE))
+    state[0, layout.U] = 1.0
+    control = layout.AdaptiveControl(tolerance=1e-4, max_step=2e-3, max_displacement=1e-3, min_step=1e-4)
+    # act
+    far, near = step_length(state, 0.0, 1.0, 2e-3, control), step_length(state, 0.0, 1.005e-3, 2e-3, control)
+    # assert
+    assert far == 1e-3
+    assert near == 1.005e-3
+
+
+def test_the_fixed_step_takes_its_steps_at_t_start_plus_k_dt_and_keeps_its_step():
+    # arrange: a grain far above the bed (free flight only)
+    from support import tracker_for
+
+    from saltation.impl.time_loop import advance
+
+    t = tracker_for("regular", [[0.0, 1.0, 0.0, 0.0]])
+    dt = t.params.dt
+    # act
+    reached, h, steps = advance(
+        t.state, 0.5, 0.0, 7, dt, layout.STAGE_PILOT, t.world, t.records, t.stats, t.cells, None
+    )
+    # assert
+    assert (steps, h) == (7, dt)
+    assert math.isclose(reached, 0.5 + 7 * dt, rel_tol=1e-15)
+    assert t.counter("steps") == 7
+    assert math.isclose(t.stats.totals[layout.T_TIME], 7 * dt, rel_tol=1e-12)
+
+
+def test_a_long_step_takes_the_hop_apex_from_the_curve_inside_it():
+    # arrange: a grain thrown up at 1 m/s that is back at its height at -1 m/s 0.2 s later (g = 10)
+    from saltation.impl.hops import raise_apex_on_curve
+
+    state = np.zeros((1, layout.N_STATE))
+    state[0, layout.V_START] = 1.0
+    state[0, layout.V] = -1.0
+    # act
+    raise_apex_on_curve(state, 0, 0.2)
+    # assert: the parabola's apex v^2 / (2 g), which neither end of the step reaches
+    assert math.isclose(state[0, layout.Y_MAX], 0.05, rel_tol=1e-12)

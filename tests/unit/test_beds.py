@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from saltation.beds import BED_BUILDERS, build_bed
-from saltation.beds.irregular import draw_irregular_chain, stationary_height_density
+from saltation.beds.bed_height_readings.absolute_redrawn import stationary_height_density
+from saltation.beds.irregular import draw_irregular_chain
 from saltation.parameters import RunParameters
 
 
@@ -171,7 +172,7 @@ def test_eq3_read_from_the_vertical_gives_a_staircase_of_near_vertical_steps_not
     """|atan(-dx/dy)| < theta_b read as printed: every line of centres steeper than 60 degrees. The
     chain climbs and falls by almost a diameter per grain, advancing less than d/2, so that grains
     two apart overlap: not the surface of the paper's Fig. 3, and set aside."""
-    from saltation.beds.irregular import literal_eq3_chain
+    from saltation.beds.literal_eq3 import literal_eq3_chain
 
     x, y = literal_eq3_chain(np.random.default_rng(1), 1.0, 400, 1.0 / 3.0, math.radians(30.0))
     inclination = np.degrees(np.arctan2(np.abs(np.diff(y)), np.diff(x)))
@@ -183,3 +184,22 @@ def test_eq3_read_from_the_vertical_gives_a_staircase_of_near_vertical_steps_not
     assert inclination.min() > 60.0
     assert np.diff(x).max() < 0.5
     assert overlapping.mean() > 0.5
+
+
+def test_every_reading_of_the_parameter_is_a_module_whose_next_height_meets_the_repose_condition():
+    # arrange: the parameter's choices, the registry, a grain at 0.2 d and the paper's 30 degrees
+    from saltation.beds.bed_height_readings import READINGS
+    from saltation.parameters import IRREGULAR_BED_READINGS
+
+    rng = np.random.default_rng(5)
+    max_rise = math.sin(math.radians(30.0))
+    # act
+    heights = {
+        name: [module.next_height(rng, 0.2, 1.0, 1.0 / 3.0, max_rise) for _ in range(200)]
+        for name, module in READINGS.items()
+    }
+    # assert: one module per choice, named for it, in the parameter's order; every next height admitted
+    assert tuple(READINGS) == IRREGULAR_BED_READINGS
+    assert [m.__name__.rpartition(".")[2] for m in READINGS.values()] == list(IRREGULAR_BED_READINGS)
+    for name, drawn in heights.items():
+        assert np.all(np.abs(np.array(drawn) - 0.2) < max_rise), name

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from support import quick_params
 
-from saltation.closures import MIN_STEP, CountSearch
+from saltation.count_search import MIN_STEP, CountSearch
 from saltation.coupling import AVERAGED_MAX, NOISE_LIMIT, ResidualWindow, run_coupled
 
 

@@ -24,7 +24,11 @@ def load_digest_script():
 DIGESTS = load_digest_script()
 STORED_DIGESTS = json.loads(STORED.read_text())
 # What was changed on purpose since the stored file, and why (the value there is 1070c74's).
-INTENDED: dict[str, dict[str, str]] = {}
+INTENDED = {
+    "irregular/adaptive/coupled": {
+        "labels:coupling_balance_ratio": "its long name pointed to closures.py, now grain_count_closures/",
+    },
+}
 
 
 def test_the_stored_digests_cover_every_case_of_the_script():

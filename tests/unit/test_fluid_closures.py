@@ -1,5 +1,6 @@
-"""The grain-aware fluid closures of the mixed flow (flow/fluid_closures.py) and the solid fraction they
-need (analysis/solid_fraction.py), docs/model.md §15."""
+"""The fluid closures of the mixed flow (flow/fluid_closures/), the volume-averaged balance of the
+grain-aware ones (flow/volume_averaged_flow.py) and the solid fraction they need
+(analysis/solid_fraction.py), docs/model.md §15."""
 
 import math
 
@@ -17,8 +18,16 @@ from saltation.analysis.solid_fraction import (
 )
 from saltation.beds import build_bed
 from saltation.coupling import drag_of
-from saltation.flow import fluid_closures as fc
-from saltation.flow.mixed_flow import solve_grain_aware_mixed_flow, solve_mixed_flow, solve_mixed_flow_of_run
+from saltation.flow import volume_averaged_flow as vaf
+from saltation.flow.fluid_closures import (
+    CLOSURES,
+    fluid_closure,
+    solve_grain_aware_mixed_flow,
+    solve_mixed_flow_of_run,
+)
+from saltation.flow.fluid_closures.duran_andreotti_claudin import DURAN_RC, duran_andreotti_claudin_mixing_length
+from saltation.flow.fluid_closures.li_sawamoto import li_sawamoto_mixing_length
+from saltation.flow.fluid_closures.prandtl_wall import solve_mixed_flow
 from saltation.output.netcdf import write_netcdf
 from saltation.parameters import ParameterError, RunParameters
 from saltation.simulation import simulate
@@ -31,11 +40,11 @@ GRAIN_AWARE = ("li_sawamoto", "duran_andreotti_claudin")
 # --- the closures' formulae ------------------------------------------------------------------
 def test_li_sawamoto_mixing_length_is_prandtls_in_clear_fluid_and_scaled_by_the_free_fraction():
     y = np.linspace(0.0, 3 * D, 31)
-    clear = fc.li_sawamoto_mixing_length(y, np.zeros_like(y))
-    half = fc.li_sawamoto_mixing_length(y, np.full_like(y, 0.5 * fc.PHI_MAX))
-    dense = fc.li_sawamoto_mixing_length(y, np.full_like(y, 0.9))  # above phi_max: clamped, l = 0
-    assert clear == pytest.approx(fc.KAPPA * y, rel=1e-12)
-    assert half == pytest.approx(0.5 * fc.KAPPA * y, rel=1e-12)
+    clear = li_sawamoto_mixing_length(y, np.zeros_like(y))
+    half = li_sawamoto_mixing_length(y, np.full_like(y, 0.5 * vaf.PHI_MAX))
+    dense = li_sawamoto_mixing_length(y, np.full_like(y, 0.9))  # above phi_max: clamped, l = 0
+    assert clear == pytest.approx(vaf.KAPPA * y, rel=1e-12)
+    assert half == pytest.approx(0.5 * vaf.KAPPA * y, rel=1e-12)
     assert np.all(dense == 0)
 
 
@@ -43,20 +52,20 @@ def test_duran_mixing_length_grows_as_its_small_l_branch_then_at_kappa():
     # arrange: a uniform U, for which dl/dy = kappa [1 - exp(-a sqrt(l))], a = sqrt(U / (R_c nu)), has the
     # small-l solution l = (kappa a y / 2)^2 and tends to dl/dy = kappa once a sqrt(l) >> 1
     nu, speed = 1e-6, 1e-4
-    a = math.sqrt(speed / (fc.DURAN_RC * nu))
+    a = math.sqrt(speed / (DURAN_RC * nu))
     y = np.linspace(0.0, 20.0, 200001)
     # act
-    length = fc.duran_andreotti_claudin_mixing_length(y, np.full_like(y, speed), nu)
+    length = duran_andreotti_claudin_mixing_length(y, np.full_like(y, speed), nu)
     # assert
-    near = y < 0.02 / (fc.KAPPA * a**2)  # a sqrt(l) < 0.01
-    assert length[near][1:] == pytest.approx((fc.KAPPA * a * y[near][1:] / 2) ** 2, rel=1e-2)
+    near = y < 0.02 / (vaf.KAPPA * a**2)  # a sqrt(l) < 0.01
+    assert length[near][1:] == pytest.approx((vaf.KAPPA * a * y[near][1:] / 2) ** 2, rel=1e-2)
     assert a * math.sqrt(length[-1]) > 8
-    assert np.gradient(length, y)[-10] == pytest.approx(fc.KAPPA, rel=1e-3)
+    assert np.gradient(length, y)[-10] == pytest.approx(vaf.KAPPA, rel=1e-3)
 
 
 def test_richardson_zaki_hindrance():
-    assert fc.richardson_zaki_hindrance(0.0) == 1.0
-    assert fc.richardson_zaki_hindrance(0.5) == pytest.approx(2.0**fc.HINDRANCE_EXPONENT, rel=1e-12)
+    assert vaf.richardson_zaki_hindrance(0.0) == 1.0
+    assert vaf.richardson_zaki_hindrance(0.5) == pytest.approx(2.0**vaf.HINDRANCE_EXPONENT, rel=1e-12)
 
 
 def test_resting_grain_drag_is_the_engines_drag_law_per_unit_volume():
@@ -67,11 +76,11 @@ def test_resting_grain_drag_is_the_engines_drag_law_per_unit_volume():
     reynolds = speed * D / nu
     per_grain = 0.5 * rho * (cd_inf + 24 / reynolds) * math.pi * D**2 / 4 * speed**2
     # act
-    beta = fc.resting_grain_drag_coefficient(phi_bed, 0.0, speed, D, nu, cd_inf, rho)
-    hindered = fc.resting_grain_drag_coefficient(phi_bed, 0.3, speed, D, nu, cd_inf, rho)
+    beta = vaf.resting_grain_drag_coefficient(phi_bed, 0.0, speed, D, nu, cd_inf, rho)
+    hindered = vaf.resting_grain_drag_coefficient(phi_bed, 0.3, speed, D, nu, cd_inf, rho)
     # assert
     assert beta * speed == pytest.approx(n * per_grain, rel=1e-12)
-    assert hindered / beta == pytest.approx(0.7**-fc.HINDRANCE_EXPONENT, rel=1e-12)
+    assert hindered / beta == pytest.approx(0.7**-vaf.HINDRANCE_EXPONENT, rel=1e-12)
 
 
 # --- the solid fraction ----------------------------------------------------------------------
@@ -179,7 +188,7 @@ def test_without_grains_and_with_a_bed_of_no_porosity_the_profile_is_a_log_law(c
     y_plus = flow.y * ustar / nu
     log = (y_plus > 30) & (flow.y < 0.2 * params.flow_depth)
     slope, intercept = np.polyfit(np.log(y_plus[log]), flow.velocity[log] / ustar, 1)
-    assert 1 / slope == pytest.approx(fc.KAPPA, rel=0.03)
+    assert 1 / slope == pytest.approx(vaf.KAPPA, rel=0.03)
     if closure == "duran_andreotti_claudin":
         assert 4.0 < intercept < 6.0
     else:
@@ -187,24 +196,41 @@ def test_without_grains_and_with_a_bed_of_no_porosity_the_profile_is_a_log_law(c
     assert solution.stress_balance_error < 1e-6
 
 
-def test_the_solver_refuses_an_unknown_closure():
-    y = np.linspace(0, D, 11)
-    with pytest.raises(ValueError, match="fluid_closure"):
-        fc.solve_volume_averaged_flow(
-            y,
-            "prandtl_wall",
-            np.zeros(11),
-            np.zeros(11),
-            np.zeros(11),
-            rho=1000.0,
-            g_slope=0.2,
-            depth=D,
-            viscosity=1e-6,
-            diameter=D,
-            drag_coefficient_inf=0.4,
-            dense_bed_top=0.0,
-            friction_velocity=0.03,
+def test_the_registry_refuses_an_unknown_closure_and_a_wall_closure_for_the_grain_aware_solver():
+    with pytest.raises(ValueError, match="fluid_closure must be one of prandtl_wall, li_sawamoto"):
+        fluid_closure("k_epsilon")
+    with pytest.raises(ValueError, match="fluid_closure 'prandtl_wall' is not grain-aware"):
+        solve_grain_aware_mixed_flow(
+            RunParameters(), EDGES, np.zeros(240), EDGES, np.zeros(240), np.zeros(0), "prandtl_wall"
         )
+
+
+def test_every_choice_of_the_parameter_is_a_closure_module_with_the_one_interface():
+    # arrange: the parameter's choices and the registry
+    from saltation.parameters import FLUID_CLOSURES
+
+    # act
+    modules = [fluid_closure(name) for name in FLUID_CLOSURES]
+    # assert: the same names in the same order, each a module of its own named for it, with solve()
+    assert tuple(CLOSURES) == FLUID_CLOSURES
+    assert [m.__name__.rpartition(".")[2] for m in modules] == list(FLUID_CLOSURES)
+    assert all(m.NAME == name and callable(m.solve) for name, m in zip(FLUID_CLOSURES, modules, strict=True))
+    assert [name for name, m in CLOSURES.items() if hasattr(m, "mixing_length_law")] == list(GRAIN_AWARE)
+
+
+@pytest.mark.parametrize("closure", GRAIN_AWARE)
+def test_a_grain_aware_mixing_length_law_gives_lengths_at_the_faces_zero_inside_the_dense_bed(closure):
+    # arrange: nodes through a dense bed up to 1 d above its top; fluid moving above it only
+    y = np.linspace(-0.5 * D, D, 31)
+    phi = np.where(y < 0.0, vaf.PHI_MAX, 0.0)
+    velocity = np.where(y > 0.0, 0.1, 0.0)
+    law = fluid_closure(closure).mixing_length_law
+    # act
+    faces = law(y, phi, dense_bed_top=0.0, viscosity=1e-6, phi_max=vaf.PHI_MAX, kappa=vaf.KAPPA)(velocity)
+    # assert: one length per face, none inside the dense bed, growing above it
+    assert faces.shape == (30,)
+    assert np.all(faces[y[1:] < 0.0] == 0.0)  # both nodes of the face inside the dense bed
+    assert faces[-1] > faces[len(faces) // 2] > 0.0
 
 
 def test_fluid_closure_is_validated_with_its_choices():
@@ -274,9 +300,9 @@ def test_the_solution_does_not_depend_on_the_grid_or_the_depth_into_the_bed(clos
 
     base = velocity()
     # act: half the spacing everywhere and twice the depth into the bed
-    monkeypatch.setattr(fc, "FINE_SPACING_OVER_D", 0.5 * fc.FINE_SPACING_OVER_D)
-    monkeypatch.setattr(fc, "COARSE_SPACING_OVER_D", 0.5 * fc.COARSE_SPACING_OVER_D)
-    monkeypatch.setattr(fc, "DEPTH_INTO_BED_OVER_D", 2 * fc.DEPTH_INTO_BED_OVER_D)
+    monkeypatch.setattr(vaf, "FINE_SPACING_OVER_D", 0.5 * vaf.FINE_SPACING_OVER_D)
+    monkeypatch.setattr(vaf, "COARSE_SPACING_OVER_D", 0.5 * vaf.COARSE_SPACING_OVER_D)
+    monkeypatch.setattr(vaf, "DEPTH_INTO_BED_OVER_D", 2 * vaf.DEPTH_INTO_BED_OVER_D)
     refined = velocity()
     # assert: U within 0.5 % at 0.5, 1 and 2 d (measured: 0.02-0.12 %)
     assert refined == pytest.approx(base, rel=5e-3)

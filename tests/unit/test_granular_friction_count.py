@@ -5,8 +5,9 @@ import math
 import pytest
 from support import quick_params
 
-from saltation.closures import closure_balance, granular_friction_count
 from saltation.coupling import run_coupled
+from saltation.grain_count_closures import closure_balance
+from saltation.grain_count_closures.pahtz_duran import granular_friction_count
 from saltation.parameters import RunParameters
 from saltation.physics.pickup_rate import (
     GRANULAR_FRICTION_PAHTZ_DURAN_2018,

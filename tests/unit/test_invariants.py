@@ -6,7 +6,7 @@ import pytest
 from support import quick_params
 
 from saltation import run_simulation, simulate
-from saltation.impl import layout
+from saltation.impl import layout, records
 
 BEDS = ["temporarily_set", "regular", "irregular"]
 
@@ -78,19 +78,18 @@ def test_no_nan_anywhere_and_hops_are_well_formed(finished_run):
         assert np.isfinite(state).all()
         assert np.isfinite(hops).all()
         assert len(hops) > 50
-        assert (hops[:, layout.H_HEIGHT] >= 0).all()
-        assert (hops[:, layout.H_DURATION] > 0).all()
-        assert (np.abs(hops[:, layout.H_ALPHA_LANDING]) < np.pi / 2).all()
+        alpha_takeoff, alpha_landing = records.contact_angles(hops)
+        assert (records.hop_height(hops) >= 0).all()
+        assert (records.hop_duration(hops) > 0).all()
+        assert (np.abs(alpha_landing) < np.pi / 2).all()
 
         # at each contact the incoming velocity approaches the touched grain and the rebound leaves
         # it; the normal follows from α = atan2(−n_x, n_y)
         def normal_speed(u, v, alpha):
             return -u * np.sin(alpha) + v * np.cos(alpha)
 
-        assert (normal_speed(hops[:, layout.H_U_IN], hops[:, layout.H_V_IN], hops[:, layout.H_ALPHA_LANDING]) < 0).all()
-        assert (
-            normal_speed(hops[:, layout.H_U_OUT], hops[:, layout.H_V_OUT], hops[:, layout.H_ALPHA_TAKEOFF]) >= 0
-        ).all()
+        assert (normal_speed(*records.impact_velocity(hops), alpha_landing) < 0).all()
+        assert (normal_speed(*records.rebound_velocity(hops), alpha_takeoff) >= 0).all()
     density = finished_run.group.statistics.existence_density()
     assert np.isfinite(density).all()
     assert np.sum(density * np.diff(finished_run.group.statistics.height_edges)) == pytest.approx(1.0)

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from saltation.output import metadata
+from saltation.output import metadata, variables
 from saltation.output.netcdf import encoding_for, write_netcdf
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "metadata.md"
@@ -78,6 +78,35 @@ def test_no_pattern_has_both_a_standard_name_and_a_reason_for_lacking_one():
     assert not metadata.lacks_standard_name("a_new_variable")  # unlisted: the compliance test flags it
 
 
+def test_the_run_files_table_has_a_valid_coverage_and_a_standard_name_or_a_documented_reason():
+    for name, row in variables.RUN_VARIABLES.items():
+        assert row.coverage in metadata.COVERAGE_CONTENT_TYPE_VALUES, name
+        if row.standard_name is None:
+            assert metadata.lacks_standard_name(name), f"{name}: no standard name and no reason in NO_STANDARD_NAME"
+        else:
+            assert row.standard_name in {a["standard_name"] for a in metadata.STANDARD_NAMES.values()}, name
+
+
+def test_a_run_variable_takes_its_standard_name_and_coverage_from_its_row_of_the_table():
+    # arrange: the table's height coordinate and a run variable; the patterns would call "steps" auxiliary
+    ds = xr.Dataset({"steps": (("stage",), np.array([1, 2]))}, coords={"height": ("height", np.array([0.1]))})
+    table = {
+        "steps": variables.Variable("steps", "1", "time steps", coverage="modelResult"),
+        "height": variables.RUN_VARIABLES["height"],
+    }
+    # act
+    metadata.apply_variable_metadata(ds, table)
+    # assert
+    assert ds["steps"].attrs["coverage_content_type"] == "modelResult"
+    assert ds["height"].attrs == {"standard_name": "height", "positive": "up", "coverage_content_type": "coordinate"}
+
+
+def test_a_long_name_with_a_placeholder_is_filled_by_the_builder():
+    attrs = variables.attributes("flow_velocity", flow="mixed_flow")
+    assert attrs == {"units": "m s-1", "long_name": "fluid velocity U(y) (mixed_flow)"}
+    assert variables.attributes("hop_stage")["flag_meanings"] == "pilot_spinup pilot group"
+
+
 def test_coordinates_have_no_fill_value_and_string_coordinates_are_character_arrays(tmp_path):
     ds = small_dataset()
     enc = encoding_for(ds)
@@ -138,3 +167,25 @@ def test_the_docs_page_names_every_exception_and_every_variable_without_a_standa
         assert pattern in named, f"docs/metadata.md does not name {pattern} (standard name)"
     for key in metadata.PROJECT_FIELDS:
         assert key in named, f"docs/metadata.md does not name the config key metadata.{key}"
+
+
+def test_the_name_patterns_of_the_study_datasets_agree_with_the_run_file_table_where_both_speak():
+    # arrange: a run-file variable takes its labels from output/variables.py; a dataset variable of the
+    # same name (the aggregations carry many over) from metadata.py's patterns
+    import fnmatch
+
+    from saltation.output import metadata, variables
+
+    disagree = []
+    for name, row in variables.RUN_VARIABLES.items():
+        # act
+        kinds = [
+            kind for kind, patterns in metadata.COVERAGE_CONTENT_TYPES for p in patterns if fnmatch.fnmatchcase(name, p)
+        ]
+        standard_name = metadata.standard_name_attributes(name).get("standard_name")
+        # assert (collected, so that one failure lists them all)
+        if kinds and kinds[0] != row.coverage:
+            disagree.append((name, row.coverage, kinds[0]))
+        if standard_name is not None and standard_name != row.standard_name:
+            disagree.append((name, row.standard_name, standard_name))
+    assert disagree == []

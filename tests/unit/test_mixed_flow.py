@@ -9,7 +9,8 @@ from support import quick_params
 
 from saltation import run_simulation
 from saltation.coupling import run_coupled
-from saltation.flow.mixed_flow import drag_above, solve_mixed_flow
+from saltation.flow.fluid_closures.prandtl_wall import solve_mixed_flow
+from saltation.flow.mixed_flow import drag_above
 from saltation.flow.profile import clear_water_profile
 from saltation.output.netcdf import write_netcdf
 from saltation.parameters import RunParameters

@@ -7,7 +7,7 @@ import pytest
 from support import D, quick_params, tracker_for
 
 from saltation.analysis.momentum_budget import MOMENTUM_SINKS, grain_momentum_budget
-from saltation.impl import layout
+from saltation.impl import layout, records
 from saltation.simulation import simulate
 
 
@@ -33,7 +33,7 @@ def test_the_budget_closes_to_round_off_with_the_adaptive_step(low_shields_runs)
     budget = grain_momentum_budget(result.group.statistics, result.params)
     # assert: drag + gravity + entrainment = bed losses + collisions + deposition + storage
     gained, spent = gained_and_spent(budget)
-    assert result.group.statistics.counters[layout.C_DEPOSITIONS] > 0  # the run deposits and re-entrains
+    assert records.depositions(result.group.statistics.counters) > 0  # the run deposits and re-entrains
     assert budget["momentum_deposition_flux"] > 0 and budget["momentum_entrainment_flux"] > 0
     assert spent == pytest.approx(gained, rel=1e-10)
     assert abs(budget["momentum_budget_residual"]) < 1e-10 * budget["momentum_drag"]
@@ -47,7 +47,7 @@ def test_the_budget_closes_to_the_fixed_steps_drag_sampling(low_shields_runs):
     budget = grain_momentum_budget(result.group.statistics, result.params)
     # assert: closes to the sampling's error, well under a per cent of the drag
     gained, spent = gained_and_spent(budget)
-    assert result.group.statistics.counters[layout.C_DEPOSITIONS] > 0
+    assert records.depositions(result.group.statistics.counters) > 0
     assert spent == pytest.approx(gained, rel=1e-3)
     assert budget["momentum_bed_impact_loss"] > 0 and budget["momentum_bed_rolling_loss"] > 0
 
@@ -59,8 +59,8 @@ def test_grain_collisions_neither_make_nor_lose_momentum():
     # act
     budget = grain_momentum_budget(statistics, result.params)
     # assert: equal grains exchange momentum in pairs: zero in sum, to round-off of the drag
-    assert statistics.counters[layout.C_GRAIN_COLLISIONS] > 0
-    assert statistics.momentum[layout.M_GRAIN_IN] != 0.0
+    assert records.counter(statistics.counters, "grain_collisions") > 0
+    assert statistics.momentum_sums()["grain_collision_in"] != 0.0
     assert abs(budget["momentum_grain_collision_loss"]) < 1e-10 * budget["momentum_drag"]
     assert abs(budget["momentum_budget_residual"]) < 1e-10 * budget["momentum_drag"]
 
@@ -82,13 +82,15 @@ def test_a_grain_bouncing_in_still_water_loses_at_the_bed_what_its_impacts_chang
     window = tracker.snapshot() - start
     hops = tracker.hop_records()
     # assert: every contact a recorded landing, no deposition (the arrangement holds)
-    contacts = int(window.counters[layout.C_BED_CONTACTS])
-    assert contacts > 5 and contacts == len(hops) and window.counters[layout.C_DEPOSITIONS] == 0
+    contacts = int(records.counter(window.counters, "bed_contacts"))
+    assert contacts > 5 and contacts == len(hops) and records.depositions(window.counters) == 0
     # the velocities into and out of the bed are those of the landings and rebounds
-    into = window.momentum[layout.M_BED_IMPACT_IN] + window.momentum[layout.M_BED_ROLLING_IN]
-    out_of = window.momentum[layout.M_BED_IMPACT_OUT] + window.momentum[layout.M_BED_ROLLING_OUT]
-    rebounds = np.append(hops[1:, layout.H_U_OUT], state[0, layout.TAKEOFF_U])
-    assert into == pytest.approx(hops[:, layout.H_U_IN].sum(), rel=1e-12)
+    m = window.momentum_sums()
+    into = m["bed_impact_in"] + m["bed_rolling_in"]
+    out_of = m["bed_impact_out"] + m["bed_rolling_out"]
+    u_in, _ = records.impact_velocity(hops)
+    rebounds = np.append(records.rebound_velocity(hops[1:])[0], state[0, layout.TAKEOFF_U])
+    assert into == pytest.approx(u_in.sum(), rel=1e-12)
     assert out_of == pytest.approx(rebounds.sum(), rel=1e-12)
     # and the budget's bed loss is the grain's momentum times the sum of those changes
     params = tracker.params
@@ -97,7 +99,7 @@ def test_a_grain_bouncing_in_still_water_loses_at_the_bed_what_its_impacts_chang
     per_area_time = 1.0 / (window.duration * params.domain_length * params.slice_width)
     budget = grain_momentum_budget(window, params)
     lost = budget["momentum_bed_impact_loss"] + budget["momentum_bed_rolling_loss"]
-    implied = mass * np.sum(hops[:, layout.H_U_IN] - rebounds) * per_area_time
+    implied = mass * np.sum(u_in - rebounds) * per_area_time
     assert lost == pytest.approx(implied, rel=1e-9)
     # in still water the drag brakes the grain: all of its losses and its slowing are accounted for
     assert budget["momentum_drag"] < 0

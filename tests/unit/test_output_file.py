@@ -17,6 +17,7 @@ from saltation.output.netcdf import (
     check_writable,
     write_netcdf,
 )
+from saltation.output.variables import RUN_VARIABLES
 from saltation.parameters import LARGEST_SEED
 from saltation.provenance import engine_source_hash
 
@@ -96,6 +97,23 @@ def test_every_field_of_model_section_10_is_in_the_file(written):
         assert ds.height.size == 240  # 0.05 d bins from 0 to 12 d
         assert ds.virtual_grain_time.size > 0
         assert int(ds.virtual_grain_overlaps.sel(stage="group")) >= 0
+
+
+def test_every_variable_of_the_file_is_labelled_from_the_table_of_output_variables(written):
+    # arrange
+    path, _ = written
+    # act
+    with xr.open_dataset(path, decode_cf=False) as ds:
+        labels = {str(name): dict(var.attrs) for name, var in ds.variables.items()}
+    # assert: one row per variable, and the file says what the row says
+    assert set(labels) <= set(RUN_VARIABLES), sorted(set(labels) - set(RUN_VARIABLES))
+    for name, attrs in labels.items():
+        row = RUN_VARIABLES[name]
+        assert attrs.get("units") == row.units or name in ("seed",), name  # seed: realization brings units 1
+        if name != "flow_velocity":  # its long name names the flow
+            assert attrs["long_name"] == row.long_name, name
+        assert attrs["coverage_content_type"] == row.coverage, name
+        assert attrs.get("standard_name") == row.standard_name, name
 
 
 def test_attributes_record_how_the_file_was_made(written):

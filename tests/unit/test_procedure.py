@@ -5,7 +5,7 @@ import pytest
 from support import DT, D, move, quick_params, tracker_for
 
 from saltation.beds import build_bed
-from saltation.impl import layout
+from saltation.impl import layout, records
 from saltation.parameters import RunParameters
 from saltation.simulation import PLACEMENT_TRIES, has_converged, initial_group_state, simulate
 
@@ -31,13 +31,13 @@ def test_group_stage_launches_from_the_pilots_saltation_rebounds(run):
     # the pilot's saltations that took off after its spin-up (its estimation window)
     hops = run.pilot.tracker.hop_records()
     pilot = hops[
-        (hops[:, layout.H_STAGE] == layout.STAGE_PILOT)
-        & (hops[:, layout.H_LANDING_T] - hops[:, layout.H_DURATION] >= run.pilot.spinup_time)
+        (records.hop_stage(hops) == records.STAGE_PILOT)
+        & (records.landing_time(hops) - records.hop_duration(hops) >= run.pilot.spinup_time)
     ]
-    saltations = pilot[pilot[:, layout.H_HEIGHT] >= 0.1 * run.params.grain_diameter]
+    saltations = pilot[records.hop_height(pilot) >= 0.1 * run.params.grain_diameter]
     group = run.group.tracker
     assert group.world.launch.n == len(saltations)
-    np.testing.assert_array_equal(group.world.launch.v, saltations[:, layout.H_V_OUT])
+    np.testing.assert_array_equal(group.world.launch.v, records.rebound_velocity(saltations)[1])
 
 
 def test_the_irregular_bed_is_measured_from_its_mean_height(rng):

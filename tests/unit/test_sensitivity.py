@@ -86,3 +86,27 @@ def test_the_dataset_holds_the_tables(stand_in):
     assert ds.morris_mu_star.dims == ("parameter", "shields", "output")
     assert ds.sobol_ST.sizes["sobol_parameter"] == 2
     assert list(ds.output.values) == list(sensitivity.OUTPUTS)
+
+
+def test_a_run_without_saltations_gives_the_design_zero_lengths_and_its_own_transport(monkeypatch):
+    # arrange: a stand-in run whose group stage has no hop in its window, 10 grains at 0.2 m/s
+    from types import SimpleNamespace
+
+    from saltation.impl import records
+    from saltation.measurements import WindowMeasurements
+
+    params = RunParameters.from_dict(dict(shape_factor_3d=0.4))
+    group = SimpleNamespace(
+        measurements=lambda p: WindowMeasurements.of_hops(records.no_hops(), p),
+        statistics=SimpleNamespace(mean_particle_velocity=lambda: 0.2),
+    )
+    monkeypatch.setattr(sensitivity, "simulate", lambda p: SimpleNamespace(group=group, n_grains=10))
+    # act
+    out = sensitivity.run_outputs(params)
+    # assert: no saltation is no hop (0, not the NaN of an empty window), and V = A3 d^3 (not a sphere's)
+    assert out["mean_length"] == 0.0 and out["mean_height"] == 0.0
+    assert out["micro_hop_fraction"] == 1.0
+    d = params.grain_diameter
+    q = 10 * 0.4 * d**3 * 0.2 / (params.domain_length * params.slice_width)
+    R = params.specific_gravity - 1
+    assert out["transport_rate"] == pytest.approx(q / np.sqrt(R * params.gravity * d**3), rel=1e-12)

@@ -31,9 +31,15 @@ def straight_line_tracker(starts, velocities):
     return tracker
 
 
+# the adaptive step's control, which selects the swept detection (its values do not enter it)
+ADAPTIVE = layout.AdaptiveControl(tolerance=1e-4, max_step=STEP, max_displacement=4 * D, min_step=1e-4)
+
+
 def resolve(tracker, swept):
+    """The step's grain collisions: the adaptive step's swept detection, or the fixed step's."""
     t = tracker
-    resolve_grain_collisions(t.state, 0.0, STEP, layout.STAGE_GROUP, t.world, t.records, t.cells, swept)
+    adaptive = ADAPTIVE if swept else None
+    resolve_grain_collisions(t.state, 0.0, STEP, layout.STAGE_GROUP, t.world, t.records, t.cells, adaptive)
 
 
 def collided(u_i, u_j, normal, e_p=0.8, f_p=0.8):

@@ -1,6 +1,17 @@
 # Datasets under results/datasets/: one rule per dataset, each given only its slice of the config.
 
 
+def sweep_layout():
+    return canonical({"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
+                      "shields_labels": list(SWEEP_TAU), "seeds": list(SWEEP_SEEDS)})
+
+
+def calibration_layout():
+    return canonical({"shields": CALIB_TAU, "seeds": list(CALIB_SEEDS),
+                      "cases": [dict(id=calibration_id(c), case=calibration_case_name(c), **c)
+                                for c in config["calibration"]["cases"]]})
+
+
 rule bed_elevation:
     """Figs. 4-5: the irregular bed's grain heights, from many beds built by the engine."""
     output:
@@ -23,11 +34,11 @@ rule bed_elevation:
 rule existence_density:
     """Figs. 7-8: existence densities of the calibration cases."""
     input:
-        calibration_runs(),
+        run_files(calibration_keys()),
     output:
         DATASETS["existence_density"],
     params:
-        expected=expected_runs(calibration_runs()),
+        expected=expected_runs(calibration_keys()),
         metadata=PROJECT_METADATA,
         layout=calibration_layout(),
         analysis=config_slice("analysis", "existence_density"),
@@ -44,11 +55,11 @@ rule existence_density:
 rule saltation_statistics:
     """Figs. 9-11: means over saltations with seed-to-seed standard errors."""
     input:
-        sweep_runs(),
+        run_files(sweep_keys()),
     output:
         DATASETS["saltation_statistics"],
     params:
-        expected=expected_runs(sweep_runs()),
+        expected=expected_runs(sweep_keys()),
         metadata=PROJECT_METADATA,
         layout=sweep_layout(),
     log:
@@ -64,11 +75,11 @@ rule saltation_statistics:
 rule velocity_pdfs:
     """Fig. 13: PDFs of the vertical impact and rebound velocities."""
     input:
-        sweep_runs(),
+        run_files(sweep_keys()),
     output:
         DATASETS["velocity_pdfs"],
     params:
-        expected=expected_runs(sweep_runs()),
+        expected=expected_runs(sweep_keys()),
         metadata=PROJECT_METADATA,
         layout=sweep_layout(),
         analysis=config_slice("analysis", "velocity_pdf"),

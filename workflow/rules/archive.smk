@@ -1,5 +1,6 @@
 # Provenance, the resolved config and the archive to deposit with a paper (`snakemake -j2 archive`).
 import hashlib
+import subprocess
 
 ARCHIVE = f"{RESULTS}/archive/{config['archive']['name']}.tar.gz"
 # The deposit metadata (DataCite fields), packed into the archive as datacite.json and kept beside it.
@@ -8,6 +9,15 @@ DATACITE = f"{RESULTS}/archive/{config['archive']['name']}.datacite.json"
 # an edit to the deposit record rebuilds the archive (and nothing else).
 with open(os.path.join(workflow.basedir, "workflow", "scripts", "deposit.py"), "rb") as _deposit_code:
     DEPOSIT_CODE = hashlib.sha256(_deposit_code.read()).hexdigest()
+
+
+def git_describe():
+    try:
+        out = subprocess.run(["git", "describe", "--always", "--dirty", "--tags"], cwd=workflow.basedir,
+                             capture_output=True, text=True, timeout=10)
+        return out.stdout.strip() or "not a git checkout"
+    except (OSError, subprocess.SubprocessError):
+        return "git unavailable"
 
 
 rule provenance:
@@ -51,7 +61,7 @@ rule build_archive:
         claims=[f"{RESULTS}/claims.md", f"{RESULTS}/claims.json"],
         meta=[f"{RESULTS}/provenance.json", f"{RESULTS}/config.resolved.yaml"],
         warnings=[RUN_WARNINGS["json"], RUN_WARNINGS["md"]],  # warnings.smk: what the runs fell short of
-        runs=(sweep_runs() + calibration_runs()) if config["archive"]["include_runs"] else [],
+        runs=run_files(sweep_keys() + calibration_keys()) if config["archive"]["include_runs"] else [],
     output:
         archive=ARCHIVE,
         datacite=DATACITE,

@@ -2,17 +2,22 @@
 # corrected Figs. 10-11. The coupled runs themselves are `simulate` jobs of the case "mixed".
 
 
+def mixed_layout():
+    return canonical({"bed_models": list(BED_MODELS), "shields": [SWEEP_TAU[t] for t in SWEEP_TAU],
+                      "seeds": list(MIXED_SEEDS)})
+
+
 rule mixed_flow_correction:
     """Fig. 12 dataset: mixed-flow / clear-water ratios per (bed model, Shields number), each paired
     within one coupled run (its first iteration runs in clear water with the same seed), and the
     clear-water means of the sweep multiplied by them (the corrected Figs. 10-11)."""
     input:
-        runs=mixed_runs(),
+        runs=run_files(mixed_keys()),
         clear_water=DATASETS["saltation_statistics"],
     output:
         DATASETS["mixed_flow_correction"],
     params:
-        expected=expected_runs(mixed_runs()),
+        expected=expected_runs(mixed_keys()),
         metadata=PROJECT_METADATA,
         layout=mixed_layout(),
     log:

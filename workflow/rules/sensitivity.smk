@@ -5,6 +5,22 @@
 # (workflow/variants/sensitivity_full.yaml, for a cluster).
 
 
+def sensitivity_parameters():
+    """The engine parameters of the design's runs: the study's sections, the bed model's, then the
+    design's own overrides (the sampled parameters, the Shields number and the seed come per run)."""
+    design = config["sensitivity"]
+    values = study_engine_values(design["bed_model"])
+    values.update(design.get("run", {}))
+    values.update(bed_model=design["bed_model"], group_stage=True)
+    for key in ("shields", "seed"):  # the sampled parameters stay: their options decide the compiled kernels
+        values.pop(key, None)
+    return canonical(values)
+
+
+def sensitivity_design():
+    return canonical({k: v for k, v in config["sensitivity"].items() if k not in ("run", "bed_model")})
+
+
 rule sensitivity_analysis:
     """Morris screening, then Sobol indices with confidence intervals, as one CF/ACDD dataset."""
     input:

@@ -2,6 +2,26 @@
 # (the extended variant compares itself with the paper's study): docs/validation.md.
 
 
+def compared_studies():
+    """validation.compare_with: each compared study's label and its results directory."""
+    return {str(k): str(v).rstrip(os.sep) for k, v in VALIDATION["compare_with"].items()}
+
+
+def compared_inputs(w):
+    """The compared studies' datasets: made by their own `snakemake -j2`, never by this one."""
+    paths = []
+    for label, results in compared_studies().items():
+        for name in ("saltation_statistics", "grain_velocity_transport", "mixed_flow_correction"):
+            path = f"{results}/datasets/{name}.nc"
+            if not os.path.exists(path):
+                raise WorkflowError(
+                    f"config key 'validation.compare_with.{label}': {path} does not exist; run that study first "
+                    f"(e.g. `snakemake -j2` for the paper's study in results/), then this one"
+                )
+            paths.append(path)
+    return paths
+
+
 rule validation:
     input:
         statistics=DATASETS["saltation_statistics"],

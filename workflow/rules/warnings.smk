@@ -9,12 +9,12 @@ RUN_WARNINGS = {"json": f"{RESULTS}/run_warnings.json", "md": f"{RESULTS}/run_wa
 
 rule run_warnings:
     input:
-        runs=study_runs(),
+        runs=run_files(study_run_keys()),
     output:
         json=RUN_WARNINGS["json"],
         md=RUN_WARNINGS["md"],
     params:
-        expected=expected_runs(study_runs()),  # checked as every aggregation checks its runs (run_check.py)
+        expected=expected_runs(study_run_keys()),  # checked as every aggregation checks its runs (run_check.py)
     log:
         f"{RESULTS}/logs/run_warnings.log",
     threads: 1
@@ -28,9 +28,9 @@ rule run_warnings:
 # A finished whole study has its summary fresh; a finished smaller target does not, and gets one line. A
 # failed study has none: the run files it made are read, so that the user hears what went wrong in them.
 onsuccess:
-    run_warnings.log_end_of_study(logger, RESULTS, study_runs(), RUN_WARNINGS["json"], RUN_WARNINGS["md"],
+    run_warnings.log_end_of_study(logger, RESULTS, run_files(study_run_keys()), RUN_WARNINGS["json"], RUN_WARNINGS["md"],
                                   read_runs=False)
 
 
 onerror:
-    run_warnings.log_end_of_study(logger, RESULTS, study_runs(), RUN_WARNINGS["json"], RUN_WARNINGS["md"])
+    run_warnings.log_end_of_study(logger, RESULTS, run_files(study_run_keys()), RUN_WARNINGS["json"], RUN_WARNINGS["md"])

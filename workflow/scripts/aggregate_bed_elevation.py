@@ -18,7 +18,7 @@ from scipy.stats import norm
 
 import studylib
 from saltation.beds import build_bed
-from saltation.beds.irregular import stationary_height_density
+from saltation.beds.bed_height_readings.absolute_redrawn import stationary_height_density
 from saltation.parameters import RunParameters
 from saltation.provenance import engine_source_hash
 

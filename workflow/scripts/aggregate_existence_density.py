@@ -9,7 +9,7 @@ import xarray as xr
 import run_check
 import studylib
 from run_reader import open_run
-from saltation.impl.layout import STAGE_GROUP
+from saltation.impl.records import STAGE_GROUP
 
 logger = logging.getLogger(__name__)
 

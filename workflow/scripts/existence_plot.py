@@ -9,7 +9,7 @@ PAPER_SHIELDS = 0.23  # the Shields number of the paper's Figs. 7 and 8
 
 
 def same_shields(a, b):
-    # as the study names its Shields numbers (common.smk tau_label): two that print alike are one
+    # as the study names its Shields numbers (study_runs.tau_label): two that print alike are one
     return f"{float(a):g}" == f"{float(b):g}"
 
 

@@ -1,4 +1,5 @@
-"""Fig. 9: mean velocity components just before (in) and just after (out) a bed contact, against tau*.
+"""Fig. 9: mean velocity components just before (in) and just after (out) a bed contact, against tau*
+(the reading of docs/model.md §17.28).
 
 Impact ("in") = the velocity just before the landing contact of a saltation, rebound ("out") = just
 after its take-off contact, both averaged over group-stage saltations, in units of u*.

@@ -1,5 +1,6 @@
 """Figs. 10 and 11 corrected to the mixed flow: clear-water mean saltation length (Fig. 10) or
-height (Fig. 11) times the ratio of Fig. 12, with the uncorrected values as open symbols."""
+height (Fig. 11) times the ratio of Fig. 12, with the uncorrected values as open symbols (the reading
+of docs/model.md §17.30)."""
 
 import xarray as xr
 

@@ -13,6 +13,7 @@ import hashlib
 import json
 import logging
 import math
+import os
 from pathlib import Path
 
 logger = logging.getLogger(__name__)
@@ -144,6 +145,27 @@ def bed_values(document: dict) -> dict:
     return {
         bed: {name: float(entry[name]["value"]) for name in COEFFICIENTS} for bed, entry in document["beds"].items()
     }
+
+
+def apply_to_config(config: dict, path, beds, log) -> dict | None:
+    """The document of the coefficients file ``path`` with its beds' (e, f) put into config bed_models
+    (``beds``: the bed models there are), its flags warned of on ``log``; None when there is no file yet.
+    Every run then follows the file's values through its parameters."""
+    if not os.path.exists(path):
+        log.warning(
+            f"config key 'calibration_fits.coefficients': {path} does not exist: the study "
+            "uses the coefficients of its bed_models until `snakemake calibration_fits` writes it"
+        )
+        return None
+    document = read_coefficients(path)
+    for bed, values in bed_values(document).items():
+        if bed not in beds:
+            raise CoefficientsError(f"{path} holds a bed '{bed}', not one of {', '.join(beds)}")
+        config["bed_models"][bed].update(values)
+    for entry in document["beds"].values():
+        for flag in entry["flags"]:
+            log.warning(f"fitted coefficients ({path}): {flag}")
+    return document
 
 
 def _differences(recorded, today, prefix=""):

@@ -11,7 +11,7 @@ import xarray as xr
 
 import studylib
 from saltation.analysis.momentum_budget import BUDGET_ATTRIBUTES
-from saltation.impl.layout import STAGE_GROUP
+from saltation.impl.records import STAGE_GROUP
 
 HOP_FIELDS = ("hop_length", "hop_height", "u_in", "v_in", "u_out", "v_out")
 BUDGET_FIELDS = tuple(BUDGET_ATTRIBUTES)  # the momentum budget of the group stage (analysis/momentum_budget.py)

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from saltation.impl.layout import STAGE_GROUP  # hop_stage code of the group stage; the module imports no numba
+from saltation.impl.records import STAGE_GROUP  # hop_stage code of the group stage; the module imports no numba
 
 BED_LABELS = {"temporarily_set": "temporarily set", "regular": "regular", "irregular": "irregular"}
 BED_STYLE = {  # one colour and marker per bed model in every figure

@@ -1,4 +1,5 @@
-"""The particle drag profile F_p(y) spread over the height each grain occupies (docs/model.md §15).
+"""The particle drag profile F_p(y) spread over the height each grain occupies (docs/model.md §15; the
+reading of docs/model.md §17.21).
 
 The kernel bins each grain's drag at its centre. A grain of diameter d spans [y_c - d/2, y_c + d/2],
 and the fluid it exchanges momentum with is the fluid around all of it: binning at the centre puts a

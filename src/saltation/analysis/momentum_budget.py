@@ -28,6 +28,12 @@ import math
 from ..physics.transport_rate import meyer_peter_muller
 
 
+def transport_rate(grains: float, mean_velocity: float, params) -> float:
+    """The volumetric transport rate per unit width of ``grains`` moving at ``mean_velocity``,
+    q = N V u_p / (L B) [m2 s-1], V the grain's volume A3 d^3."""
+    return grains * params.grain_volume * mean_velocity / (params.domain_length * params.slice_width)
+
+
 def momentum_budget(statistics, params) -> dict:
     """The budget of one stage's window; keys are the output's variable names (SI)."""
     rho = params.fluid_density
@@ -37,9 +43,8 @@ def momentum_budget(statistics, params) -> dict:
     grain_shear = statistics.grain_shear(rho, bed_area)
     grains = statistics.mean_grains()
     u_p = statistics.mean_particle_velocity()
-    volume = params.shape_factor_3d * params.grain_diameter**3
-    submerged_weight = params.submerged_specific_gravity * rho * params.gravity * volume
-    transport = grains * volume * u_p / bed_area
+    submerged_weight = params.submerged_specific_gravity * rho * params.gravity * params.grain_volume
+    transport = transport_rate(grains, u_p, params)  # the window's time-averaged count of grains
     mpm = meyer_peter_muller(params.shields, params.critical_shields) * math.sqrt(
         params.submerged_specific_gravity * params.gravity * params.grain_diameter**3
     )
@@ -60,7 +65,7 @@ def grain_momentum_budget(statistics, params) -> dict:
     """Where the moving grains' streamwise momentum goes over a stage's window, per unit bed area
     and time [Pa] (keys: the output's variable names; losses positive)."""
     rho = params.fluid_density
-    volume = params.shape_factor_3d * params.grain_diameter**3
+    volume = params.grain_volume
     bed_area = params.domain_length * params.slice_width
     duration = statistics.duration
     names = list(MOMENTUM_ATTRIBUTES)

@@ -1,5 +1,5 @@
 """The solid fraction phi(y) of the grains, for the grain-aware fluid closures of the mixed flow
-(flow/fluid_closures.py, docs/model.md §15).
+(flow/fluid_closures/, docs/model.md §15).
 
 Two parts, both volume fractions of the slab L x B the model counts its grains in (docs/model.md §2):
 

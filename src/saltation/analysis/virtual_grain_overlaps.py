@@ -1,6 +1,6 @@
 """Fig. 6 of the paper: in the temporarily-set model, virtual grains of contacts close in space and
 time can overlap, an arrangement no real 2-D bed can have. Counted after the run from the records
-of the virtual grains."""
+of the virtual grains; what counts as an overlap is the reading of docs/model.md §17.18."""
 
 import numpy as np
 

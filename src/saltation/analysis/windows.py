@@ -1,5 +1,5 @@
-"""The estimation window of a stage (docs/statistics.md): means and PDFs that do not depend on how long a
-run happens to be.
+"""The estimation window of a stage (docs/statistics.md; the reading of docs/model.md §17.19): means and
+PDFs that do not depend on how long a run happens to be.
 
 A run starts from an artificial state (grains placed from the pilot's density) and stops at an
 arbitrary instant. Counting every hop from t = 0 to the stop takes in the start-up transient, and

@@ -1,35 +1,34 @@
-"""(iii) Irregular ("random") bed, eqs. (1)-(3) of the paper, set before the run (docs/model.md §7).
+"""(iii) Irregular ("random") bed, eqs. (1)-(3) of the paper, set before the run (docs/model.md §7; its
+readings docs/model.md §17.5-6).
 
 The first grain sits on the mean bed (y = 0). Each next grain touches the previous one from
 downstream, |b_i - b_(i-1)| = d (eq. 2), with the line of centres inclined less than the repose
 angle theta_b from the horizontal (eq. 3). Eq. (1) is garbled in print (y_i = y_(i-1) + (r_b - 0.5) d
 with r_b "normal, mean 0, standard deviation sigma_d = d/3"); each reading of it is one value of
-``bed_height_reading`` (docs/model.md §17 says which is the default and why):
-
-* ``absolute_redrawn``: the candidate height is drawn from N(0, sigma_d) about the mean bed and
-  redrawn until the repose condition with grain i-1 holds;
-* ``uniform_increment``: eq. (1) as printed with r_b uniform on [0, 1): the increment lies in
-  (-d/2, d/2), which is the repose condition itself for theta_b = 30 degrees;
-* ``normal_increment_redrawn`` / ``normal_increment_clamped``: the increment from N(0, sigma_d),
-  redrawn until, or clamped to, the repose condition.
+``bed_height_reading`` and one module of beds/bed_height_readings/ (docs/model.md §17.5 says which is
+the default and why): ``absolute_redrawn`` (a height from N(0, sigma_d) about the mean bed, redrawn
+until the repose condition holds), ``uniform_increment`` (eq. (1) as printed),
+``normal_increment_redrawn`` and ``normal_increment_clamped``.
 
 The increment readings are random walks: pinned to the period (the chain must close on itself) they
 are random-walk bridges whose spread grows with the period (measured: about 1.2 d over 200 d) instead
 of settling about the mean bed. Every reading is referred to the period's sample mean.
 
 Eq. (3) as printed, |atan(-dx/dy)| < theta_b, is the angle from the vertical: read literally it asks
-for a line of centres steeper than 90 - theta_b (``literal_eq3_chain``). It gives a staircase of
+for a line of centres steeper than 90 - theta_b (beds/literal_eq3.py). It gives a staircase of
 near-vertical steps whose next-but-one grains overlap, not a bed; it is shown by a test and set aside.
 
-Seamless period: once the chain comes within two diameters of the first grain shifted by L, the
-last grain is placed where it touches both its predecessor and that shifted first grain, provided
-both links meet the repose condition; a chain that overshoots is drawn again.
+Seamless period and datum (the reading of docs/model.md §17.6): once the chain comes within two
+diameters of the first grain shifted by L, the last grain is placed where it touches both its
+predecessor and that shifted first grain, provided both links meet the repose condition; a chain
+that overshoots is drawn again. The whole chain is then shifted so that its sample mean is y = 0.
 
 How often a chain closes depends on the reading, theta_b, sigma_d and L (measured for the default: a
 few attempts for the paper's 30 degrees and d/3 over L >= 30 d; hardly ever below 25 degrees or d/6,
 or over 10-20 d). The parameters' declared ranges keep out what does not close; the draw is bounded
-all the same (attempts, grains drawn over all attempts, rejections of one height), so that it ends
-within minutes for the longest period, with a ParameterError naming the bed's parameters.
+all the same (attempts, grains drawn over all attempts, and the rejections of one height in
+bed_height_readings/redraws.py), so that it ends within minutes for the longest period, with a
+ParameterError naming the bed's parameters.
 """
 
 import math
@@ -38,10 +37,10 @@ import numpy as np
 
 from ..parameters import ParameterError
 from .bed import Bed
+from .bed_height_readings import READINGS
 
 MAX_ATTEMPTS = 10_000
 MAX_DRAWN_GRAINS = 20_000_000  # over all attempts (a few minutes): the bound of a long period's draw
-MAX_REJECTIONS = 1_000_000  # of one grain's candidate heights, before the attempt is given up
 
 
 def build(params, rng) -> Bed:
@@ -60,51 +59,8 @@ def build(params, rng) -> Bed:
     return Bed.stored("irregular", d, params.domain_length, x, y - y.mean())
 
 
-def absolute_redrawn(rng, yp, diameter, height_std, max_rise):
-    """A height from N(0, sigma_d) about the mean bed, redrawn until |y - y_(i-1)| < d sin theta_b;
-    None when the repose condition hardly admits a height from here."""
-    for _ in range(MAX_REJECTIONS):
-        candidate = rng.normal(0.0, height_std)
-        if abs(candidate - yp) < max_rise:
-            return candidate
-    return None
-
-
-def uniform_increment(rng, yp, diameter, height_std, max_rise):
-    """Eq. (1) as printed: y_i = y_(i-1) + (r_b - 0.5) d, r_b uniform on [0, 1), redrawn only where a
-    repose angle below 30 degrees makes (-d/2, d/2) wider than the repose condition."""
-    for _ in range(MAX_REJECTIONS):
-        step = (rng.random() - 0.5) * diameter
-        if abs(step) < max_rise:
-            return yp + step
-    return None
-
-
-def normal_increment_redrawn(rng, yp, diameter, height_std, max_rise):
-    """An increment from N(0, sigma_d), redrawn until it meets the repose condition."""
-    for _ in range(MAX_REJECTIONS):
-        step = rng.normal(0.0, height_std)
-        if abs(step) < max_rise:
-            return yp + step
-    return None
-
-
-def normal_increment_clamped(rng, yp, diameter, height_std, max_rise):
-    """An increment from N(0, sigma_d), clamped to just inside the repose condition (eq. 3 is strict)."""
-    limit = max_rise * (1.0 - 1e-9)
-    return yp + min(max(rng.normal(0.0, height_std), -limit), limit)
-
-
-NEXT_HEIGHT = {
-    "absolute_redrawn": absolute_redrawn,
-    "uniform_increment": uniform_increment,
-    "normal_increment_redrawn": normal_increment_redrawn,
-    "normal_increment_clamped": normal_increment_clamped,
-}
-
-
 def draw_irregular_chain(rng, diameter, period, height_std, repose_angle, reading="absolute_redrawn"):
-    next_height = NEXT_HEIGHT[reading]
+    next_height = READINGS[reading].next_height
     max_rise = diameter * math.sin(repose_angle)
     min_advance = diameter * math.cos(repose_angle)
     drawn = 0
@@ -160,43 +116,3 @@ def _closing_grain(xp, yp, xq, yq, diameter, max_rise, height_std):
         if best is None or abs(cy) < abs(best[1]):
             best = (cx, cy)
     return best
-
-
-def stationary_height_density(y, height_std, max_rise):
-    """Stationary density of the grain heights that this reading produces.
-
-    The chain draws y' ~ N(0, σ) and accepts it when |y' − y| < a (a = d sin θ_b). Its kernel
-    K(y'|y) = φ(y') 1{|y' − y| < a} / Z(y), Z(y) = Φ(y + a) − Φ(y − a), is reversible with
-    π(y) ∝ φ(y) Z(y): narrower than N(0, σ) (std 0.271 d for σ = d/3, θ_b = 30°), because the repose
-    condition pulls each grain towards its neighbour. Used as the reference curve of Fig. 4 and by
-    the bed-statistics tests.
-    """
-    from scipy.integrate import quad
-    from scipy.stats import norm
-
-    def unnormalised(v):
-        return norm.pdf(v, 0.0, height_std) * (
-            norm.cdf(v + max_rise, 0.0, height_std) - norm.cdf(v - max_rise, 0.0, height_std)
-        )
-
-    total = quad(unnormalised, -12 * height_std, 12 * height_std)[0]
-    return unnormalised(np.asarray(y, dtype=float)) / total
-
-
-def literal_eq3_chain(rng, diameter, n_grains, height_std, repose_angle):
-    """Eq. (3) read as printed, |atan(-dx/dy)| < theta_b: the line of centres within theta_b of the
-    vertical, |dy| > d cos theta_b, with the heights drawn as ``absolute_redrawn`` (only eq. 3 changes).
-    An open chain of ``n_grains`` (it is not a bed the engine builds: see the module's docstring)."""
-    min_rise = diameter * math.cos(repose_angle)
-    xs, ys = [0.0], [0.0]
-    for _ in range(n_grains - 1):
-        yp = ys[-1]
-        for _ in range(MAX_REJECTIONS):
-            candidate = rng.normal(0.0, height_std)
-            if min_rise < abs(candidate - yp) < diameter:
-                break
-        else:
-            raise RuntimeError("no height meets eq. (3) read from the vertical")
-        xs.append(xs[-1] + math.sqrt(diameter**2 - (candidate - yp) ** 2))
-        ys.append(candidate)
-    return np.array(xs), np.array(ys)

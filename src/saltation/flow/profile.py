@@ -1,7 +1,8 @@
 """A flow profile is U(y) tabulated on a uniform grid in y: the one form the engine understands.
 
 The clear-water log law (docs/model.md §4) is one such profile; the mixed-flow profile of the two-way
-coupling (docs/model.md §15) will be another, built on the same grid.
+coupling (docs/model.md §15) is another, built on the same grid. The turbulence option's intensities
+are scaled by the fluid friction velocity of each height (the reading of docs/model.md §17.27).
 """
 
 from __future__ import annotations

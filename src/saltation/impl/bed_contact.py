@@ -1,4 +1,4 @@
-"""Bed contacts located inside the step (docs/model.md §6, §8).
+"""Bed contacts located inside the step (docs/model.md §6, §8; the readings of docs/model.md §17.3, 7, 8, 12).
 
 A particle's step is taken as a straight path between its positions at the start and end of the
 step. For a stored bed, the first root of |p(s) − b| = d over the grains in reach is the contact;
@@ -65,11 +65,12 @@ def normal_restitution(f, impact_speed, wet):
 
 
 @kernel
-def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, records, curved=False):
+def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, records, adaptive):
     """Carry grain i along the path from ``start`` to ``end`` (each (x, y, u, v)) over ``duration``
     seconds from t0, resolving every bed contact on the way; writes the final position and velocity
-    to ``state``. ``curved`` (the adaptive step) places each contact found on the chord on the
-    step's cubic Hermite curve instead, with the curve's velocity there."""
+    to ``state``. The adaptive step (``adaptive``, layout.AdaptiveControl; None with the fixed step,
+    whose kernel numba compiles without these branches) places each contact found on the chord on
+    the step's cubic Hermite curve instead, with the curve's velocity there."""
     consts = world.consts
     bed = world.bed
     virtual = records.virtual
@@ -96,7 +97,7 @@ def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, rec
             if s == NO_CONTACT:
                 exhausted = False
                 break
-            if curved:
+            if adaptive is not None:
                 s = contact_on_curve(s, (xa, ya, ua, va), (xb, yb, ub, vb), duration, bed.x[j], bed.y[j], d)
                 xc, uc = hermite_point(xa, ua, xb, ub, duration, s)
                 yc, vc = hermite_point(ya, va, yb, vb, duration, s)
@@ -118,7 +119,7 @@ def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, rec
             s = (ya - level) / (ya - yb)
             if s < 0.0:
                 s = 0.0
-            if curved:
+            if adaptive is not None:
                 s = crossing_on_curve(s, ya, va, yb, vb, duration, level)
                 xc, uc = hermite_point(xa, ua, xb, ub, duration, s)
                 yc, vc = hermite_point(ya, va, yb, vb, duration, s)
@@ -177,15 +178,17 @@ def move_with_bed_contacts(state, i, start, end, t0, duration, stage, world, rec
         # A move's first contact ends the grain's hop, unless it comes at the very instant the hop
         # began: a grain collision resolved at a bed contact's instant carries the grain on from
         # that contact, and touching the bed again there is the same contact event.
-        # The adaptive step (``curved``) is long enough to hold whole micro-hops: a later contact in
+        # The adaptive step is long enough to hold whole micro-hops: a later contact in
         # the move ends a hop too when its flight lasted longer than the fixed step (within one fixed
         # step, as there, the rattle is one contact event), and the apex of the flight inside the move
         # is taken from the curve (the fixed step records the apex at its steps' ends).
-        if curved and va > 0.0 >= vc and s > 0.0:
+        if adaptive is not None and va > 0.0 >= vc and s > 0.0:
             apex = hermite_apex(ya, va, yc, vc, s * duration)
             if apex > state[i, Y_MAX]:
                 state[i, Y_MAX] = apex
-        new_event = contacts == 0 or (curved and tc - state[i, TAKEOFF_T] > consts.contact_event_gap)
+        new_event = contacts == 0
+        if adaptive is not None and tc - state[i, TAKEOFF_T] > consts.contact_event_gap:
+            new_event = True
         # the momentum budget: an impact ends a flight at least a saltation high (above its take-off,
         # or above the landing after a placement); every other contact is a rolling contact
         base = state[i, TAKEOFF_Y] if state[i, HAS_TAKEOFF] != 0.0 else yc

@@ -1,4 +1,5 @@
-"""Collisions between moving grains within a step (docs/model.md §12), taken one after another in time.
+"""Collisions between moving grains within a step (docs/model.md §12), taken one after another in time
+(the reading of docs/model.md §17.16).
 
 After every grain has made its step, the pairs that overlap at the step's end are found with the
 cell list. Each grain's path in the step is a chain of straight segments: from the step's start, or
@@ -17,6 +18,10 @@ Then the next earliest contact is found with the updated segments, so a second c
 same grain in the step follows the path it really took after the first. A grain re-entrained in the
 step has no path: its segment is the point where it was placed, and a collision with it acts at the
 step's end. So does a grain's collision after ``MAX_CARRIED_COLLISIONS`` carried ones in the step.
+
+The adaptive step's long steps would let a pair pass through each other between the step's ends: it
+finds its pairs on the swept segments instead (``swept_pairs``, ``swept_contact_time``). Both steps
+share the event loop (``resolve_grain_collisions``), compiled once for each.
 """
 
 import math
@@ -212,7 +217,7 @@ def end_segment_here(state, g):
 
 
 @kernel
-def collide_at(state, i, j, t_contact, t_end, stage, world, records, curved):
+def collide_at(state, i, j, t_contact, t_end, stage, world, records, adaptive):
     """Resolve the collision of i and j at ``t_contact``; False when they are not approaching there."""
     consts = world.consts
     period = consts.period
@@ -251,7 +256,9 @@ def collide_at(state, i, j, t_contact, t_end, stage, world, records, curved):
             state[g, SEGMENT_T] = t_contact
             eddy_u, eddy_v = eddy_fluctuation(state, g, world.eddies)
             end = rk4_step(xg, yg, ug, vg, remaining, world.flow, consts, eddy_u, eddy_v, world.lift)
-            move_with_bed_contacts(state, g, (xg, yg, ug, vg), end, t_contact, remaining, stage, world, records, curved)
+            move_with_bed_contacts(
+                state, g, (xg, yg, ug, vg), end, t_contact, remaining, stage, world, records, adaptive
+            )
         else:
             # no path to carry on along (re-entrained, out of carried collisions, or the contact would
             # sit in the bed): the collision acts at the end of the step, new velocity, same position
@@ -268,22 +275,39 @@ def collide_at(state, i, j, t_contact, t_end, stage, world, records, curved):
 
 
 @kernel
-def add_overlaps_of(state, g, pairs, n_pairs, period, diameter, t_end, swept):
-    """Append the pairs of grain g that overlap at the step's end (``swept``: whose segments come
-    within one diameter in the step) and are not listed yet."""
+def pair_contact_time(state, i, j, t_end, period, diameter, adaptive):
+    """The contact instant of i and j in the step: on their swept segments with the adaptive step,
+    from their overlap at the step's end with the fixed one (``contact_time``)."""
+    if adaptive is None:
+        return contact_time(state, i, j, t_end, period, diameter)
+    return swept_contact_time(state, i, j, t_end, period, diameter)
+
+
+@kernel
+def candidate_pairs(state, t_end, period, diameter, cells, adaptive):
+    """The pairs that may collide in the step into ``cells.pairs``; returns how many there are."""
+    if adaptive is None:
+        return overlapping_pairs(state, period, diameter, cells)
+    return swept_pairs(state, t_end, period, diameter, cells)
+
+
+@kernel
+def add_overlaps_of(state, g, pairs, n_pairs, period, diameter, t_end, adaptive):
+    """Append the pairs of grain g that overlap at the step's end (the adaptive step: whose segments
+    come within one diameter in the step) and are not listed yet."""
     limit = diameter * diameter
     for k in range(state.shape[0]):
         if k == g:
             continue
-        if swept:
-            if certainly_apart(state, g, k, period, diameter):
-                continue
-            if swept_contact_time(state, g, k, t_end, period, diameter) == NOT_IN_CONTACT:
-                continue
-        else:
+        if adaptive is None:
             dx = minimum_image(state[k, X] - state[g, X], period)
             dy = state[k, Y] - state[g, Y]
             if dx * dx + dy * dy >= limit:
+                continue
+        else:
+            if certainly_apart(state, g, k, period, diameter):
+                continue
+            if swept_contact_time(state, g, k, t_end, period, diameter) == NOT_IN_CONTACT:
                 continue
         listed = False
         for p in range(n_pairs):
@@ -299,55 +323,19 @@ def add_overlaps_of(state, g, pairs, n_pairs, period, diameter, t_end, swept):
 
 
 @kernel
-def resolve_grain_collisions(state, t, dt, stage, world, records, cells, swept=False):
-    if swept:
-        resolve_swept_collisions(state, t, dt, stage, world, records, cells)
-        return
+def resolve_grain_collisions(state, t, dt, stage, world, records, cells, adaptive):
+    """Resolve the collisions of the step from t to t + dt, earliest first (the module's account).
+    ``adaptive`` (layout.AdaptiveControl) is None with the fixed step: numba compiles this kernel
+    once for each, the fixed step's with the end-of-step overlap test and the adaptive one's with
+    the swept segments. A pair's contact time is kept from one event to the next and recomputed
+    only when a collision has changed one of its segments (it depends on the pair's state alone)."""
     consts = world.consts
     counters = records.counters
     pairs = cells.pairs
     period = consts.period
     d = consts.diameter
     t_end = t + dt
-    n_pairs = overlapping_pairs(state, period, d, cells)
-    if n_pairs > pairs.shape[0]:
-        counters[C_DROPPED] += n_pairs - pairs.shape[0]
-        n_pairs = pairs.shape[0]
-    for _event in range(2 * n_pairs + 4 * MAX_CARRIED_COLLISIONS * state.shape[0]):
-        best = -1
-        best_time = t_end + dt
-        for p in range(n_pairs):
-            i = pairs[p, 0]
-            if i < 0:
-                continue
-            tc = contact_time(state, i, pairs[p, 1], t_end, period, d)
-            if tc == NOT_IN_CONTACT:
-                pairs[p, 0] = -1  # an earlier collision in this step separated them
-            elif tc < best_time:
-                best_time = tc
-                best = p
-        if best < 0:
-            break
-        i = pairs[best, 0]
-        j = pairs[best, 1]
-        pairs[best, 0] = -1
-        if collide_at(state, i, j, best_time, t_end, stage, world, records, False):
-            # their end positions moved: contacts of i and j with others may have appeared
-            n_pairs = add_overlaps_of(state, i, pairs, n_pairs, period, d, t_end, False)
-            n_pairs = add_overlaps_of(state, j, pairs, n_pairs, period, d, t_end, False)
-
-
-@kernel
-def resolve_swept_collisions(state, t, dt, stage, world, records, cells):
-    """``resolve_grain_collisions`` on the swept pairs; a pair's contact time is kept from one
-    event to the next and recomputed only when a collision has changed one of its segments."""
-    consts = world.consts
-    counters = records.counters
-    pairs = cells.pairs
-    period = consts.period
-    d = consts.diameter
-    t_end = t + dt
-    n_pairs = swept_pairs(state, t_end, period, d, cells)
+    n_pairs = candidate_pairs(state, t_end, period, d, cells, adaptive)
     if n_pairs > pairs.shape[0]:
         counters[C_DROPPED] += n_pairs - pairs.shape[0]
         n_pairs = pairs.shape[0]
@@ -355,7 +343,7 @@ def resolve_swept_collisions(state, t, dt, stage, world, records, cells):
         return
     times = np.empty(pairs.shape[0])
     for p in range(n_pairs):
-        times[p] = swept_contact_time(state, pairs[p, 0], pairs[p, 1], t_end, period, d)
+        times[p] = pair_contact_time(state, pairs[p, 0], pairs[p, 1], t_end, period, d, adaptive)
     for _event in range(2 * n_pairs + 4 * MAX_CARRIED_COLLISIONS * state.shape[0]):
         best = -1
         best_time = t_end + dt
@@ -373,14 +361,15 @@ def resolve_swept_collisions(state, t, dt, stage, world, records, cells):
         i = pairs[best, 0]
         j = pairs[best, 1]
         pairs[best, 0] = -1
-        if collide_at(state, i, j, best_time, t_end, stage, world, records, True):
+        if collide_at(state, i, j, best_time, t_end, stage, world, records, adaptive):
+            # their end positions moved: contacts of i and j with others may have appeared
             listed = n_pairs
-            n_pairs = add_overlaps_of(state, i, pairs, n_pairs, period, d, t_end, True)
-            n_pairs = add_overlaps_of(state, j, pairs, n_pairs, period, d, t_end, True)
+            n_pairs = add_overlaps_of(state, i, pairs, n_pairs, period, d, t_end, adaptive)
+            n_pairs = add_overlaps_of(state, j, pairs, n_pairs, period, d, t_end, adaptive)
             for p in range(n_pairs):
                 a = pairs[p, 0]
                 if a < 0:
                     continue
                 b = pairs[p, 1]
                 if p >= listed or a == i or a == j or b == i or b == j:
-                    times[p] = swept_contact_time(state, a, b, t_end, period, d)
+                    times[p] = pair_contact_time(state, a, b, t_end, period, d, adaptive)

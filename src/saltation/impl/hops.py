@@ -1,4 +1,5 @@
-"""Hop bookkeeping (docs/model.md §9, §10): every flight between two bed contacts is recorded.
+"""Hop bookkeeping (docs/model.md §9, §10): every flight between two bed contacts is recorded (the
+readings of docs/model.md §17.9-11 and 13).
 
 A hop's height is the maximum centre height during the flight minus the centre height at take-off.
 The first flight of a grain (from its initial placement or a re-entrainment) did not start at a
@@ -11,6 +12,7 @@ import numpy as np
 
 from ..jit import kernel
 from .bed_geometry import surface_height
+from .hermite import hermite_apex
 from .layout import (
     C_DEPOSITIONS,
     C_DROPPED,
@@ -64,6 +66,18 @@ REENTRAINMENT_TRIES = 100  # places tried before a re-entrained grain may touch 
 @kernel
 def wrap_into_period(x, period):
     return x - period * math.floor(x / period)
+
+
+@kernel
+def raise_apex_on_curve(state, i, t_end):
+    """The adaptive step passes over a hop's apex: raise grain i's (layout.Y_MAX) to the apex of the
+    Hermite curve of its last segment in the step (ending at t_end) when v changed sign on it. The
+    fixed step records the apex at its steps' ends only."""
+    segment = t_end - state[i, SEGMENT_T]
+    if segment > 0.0 and state[i, V_START] > 0.0 >= state[i, V]:
+        apex = hermite_apex(state[i, Y_START], state[i, V_START], state[i, Y], state[i, V], segment)
+        if apex > state[i, Y_MAX]:
+            state[i, Y_MAX] = apex
 
 
 @kernel

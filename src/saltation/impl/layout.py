@@ -6,6 +6,9 @@ The bundles are module-level namedtuples (as PyMPDATA's ``_Impl``): numba passes
 kernel that takes them still hits the on-disk cache, and adding an array to a bundle changes no
 kernel signature. This module imports no numba, so the workflow can read the column names and stage
 codes without loading the engine.
+
+The columns are the kernels' own: outside impl/, only tracker.py (the kernels' Python face) indexes
+by them; everything else reads a record through the named accessors of impl/records.py.
 """
 
 from collections import namedtuple
@@ -28,7 +31,7 @@ U_START, V_START, SEGMENT_T = 18, 19, 20
 EDDY_U, EDDY_V, EDDY_END = 21, 22, 23
 # The sum of the streamwise velocity jumps of the current step (bed rebounds, grain collisions,
 # re-entrainment): what is left of the step's change of u is the work of drag and gravity, so the
-# adaptive step's drag impulse is exact over the path it took (impl/adaptive_loop.py).
+# adaptive step's drag impulse is exact over the path it took (impl/time_loop.py).
 JUMP_U = 24
 # where the grain was at the start of the current step (the adaptive step spreads its statistics
 # along the chord from there)

@@ -1,7 +1,9 @@
 """The discovery metadata of every netCDF file the project writes (run files, datasets, the
 archive's copies): the ACDD-1.3 global attributes, and per variable the CF standard name where the
 CF table has a fitting one and the ACDD coverage_content_type. One source for the engine's run
-files (output/dataset.py) and the study's datasets (workflow/scripts/studylib.py).
+files (output/dataset.py) and the study's datasets (workflow/scripts/studylib.py): a run file's
+variables take theirs from their row of output/variables.py's table, a dataset's from the name
+patterns here.
 
 Who made the files, their licence and project come from the config's ``metadata:`` section
 (``PROJECT_PLACEHOLDERS`` when the engine runs without one, e.g. from the CLI). The lists that
@@ -361,12 +363,29 @@ def add_ancillary_links(ds) -> None:
             ds[name].attrs["ancillary_variables"] = " ".join(links)
 
 
-def apply_variable_metadata(ds):
-    """Every variable's standard name (where CF has one) and coverage_content_type, in place."""
+def attributes_of_standard_name(standard_name: str | None) -> dict:
+    """The standard name and what it brings (``height``: positive up), {} for None."""
+    if standard_name is None:
+        return {}
+    return next(
+        (dict(a) for a in STANDARD_NAMES.values() if a["standard_name"] == standard_name),
+        {"standard_name": standard_name},
+    )
+
+
+def apply_variable_metadata(ds, table: Mapping | None = None):
+    """Every variable's standard name (where CF has one) and coverage_content_type, in place. A
+    variable of ``table`` (output/variables.py's, a run file's) takes them from its row; the others
+    (the study's datasets) from the name patterns above."""
     for name, var in ds.variables.items():
         name = str(name)
-        var.attrs.update(standard_name_attributes(name))
-        var.attrs["coverage_content_type"] = coverage_content_type(name, var.attrs, name in ds.coords)
+        row = table.get(name) if table is not None else None
+        if row is not None:
+            var.attrs.update(attributes_of_standard_name(row.standard_name))
+            var.attrs["coverage_content_type"] = row.coverage
+        else:
+            var.attrs.update(standard_name_attributes(name))
+            var.attrs["coverage_content_type"] = coverage_content_type(name, var.attrs, name in ds.coords)
         if var.attrs.get("standard_name") in ("realization", "number_of_observations"):
             var.attrs.setdefault("units", "1")
     add_ancillary_links(ds)

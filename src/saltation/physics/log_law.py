@@ -1,4 +1,5 @@
-"""Clear-water velocity profile over a rough bed (docs/model.md §4).
+"""Clear-water velocity profile over a rough bed (docs/model.md §4; its readings, the origin y_r and U held
+at U(h) above h, are docs/model.md §17.1-2).
 
 U(y) = (u*/κ) ln(30 (y − y_r) / k_s) for y − y_r > k_s/30, else 0; held at U(h) above the depth h.
 """

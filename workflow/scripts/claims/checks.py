@@ -1,5 +1,5 @@
 """The pieces of every claim: a check (pass, fail or not evaluable), the verdict over its checks,
-the claim entry, and the statistics the checks use.
+the claim entry, and the statistics the checks use (the paper's words as numbers: docs/model.md §17.29).
 
 A check whose decisive number cannot be computed (a Spearman rho over fewer than three Shields numbers,
 a spread of NaN means) is "not evaluable", with the reason, never a FAIL; a claim's verdict counts it

@@ -1,5 +1,5 @@
 """Claim 2 (Fig. 7): the regular bed reproduces the sharp drop of the existence density near the bed,
-the temporarily-set bed does not, and its centroid is lower.
+the temporarily-set bed does not, and its centroid is lower (its datum: docs/model.md §17.4).
 
 The datum of the temporarily-set heights is a reading (``temporarily_set_datum``): the plane whose
 pocket level is the collision level (the default), or the mean centre of its virtual grains."""

@@ -1,19 +1,9 @@
-"""Grain-aware closures of the fluid stress of the mixed flow (docs/model.md §15, docs/mixed_flow.md).
+"""The volume-averaged momentum balance of the grain-aware fluid closures (docs/model.md §15,
+"Grain-aware fluid closures"; docs/mixed_flow.md): the flow reaches into the top layer of the bed, and
+the closure (flow/fluid_closures/li_sawamoto.py, duran_andreotti_claudin.py) gives only its mixing
+length l, as a function of U.
 
-The paper's reading (flow/mixed_flow.py, ``fluid_closure: prandtl_wall``) starts a Prandtl mixing length
-at a no-slip wall at y_r + k_s/30 and ignores the grains. The coupled DEM-fluid bedload codes instead
-let the fluid reach into the top layer of the bed and close the stress with a mixing length that
-knows the grains:
-
-* ``li_sawamoto`` (as YADE's HydroForceEngine, Maurin et al. 2015, Phys. Fluids 27, 113302):
-  l(y) = kappa int_bottom^y (phi_max - phi)/phi_max dy', phi clamped to phi_max below the top of the
-  dense bed, so l = 0 inside it (Li & Sawamoto 1995);
-* ``duran_andreotti_claudin`` (Duran, Andreotti & Claudin 2012, Phys. Fluids 24, 103306):
-  dl/dy = kappa [1 - exp(-sqrt(U l / (R_c nu)))], R_c = 7, from l = 0 at the top of the dense bed (l = 0
-  inside it, as in Li & Sawamoto's), so that the hydrodynamic roughness emerges from the flow through
-  the grains of the top layer instead of being set.
-
-Both solve the same steady, uniform, 1-D momentum balance over the whole depth, bed top layer included,
+All solve the same steady, uniform, 1-D momentum balance over the whole depth, bed top layer included,
 
     d tau_f / dy = -rho g I_e + F_p(y) + F_b(y),   tau_f = rho (nu + nu_t) dU/dy,   nu_t = l^2 |dU/dy|,
 
@@ -35,16 +25,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_banded
 
-from ..parameters import FLUID_CLOSURES  # noqa: F401  (prandtl_wall is flow/mixed_flow.py's)
-
-# kappa of both grain-aware closures: Maurin et al. (2015) and Duran, Andreotti & Claudin (2012) both
+# kappa of the grain-aware closures: Maurin et al. (2015) and Duran, Andreotti & Claudin (2012) both
 # take von Karman's constant as 0.41 (the paper's log law of §4 uses 0.4, ``von_karman``).
 KAPPA = 0.41
 # phi_max: random close packing of equal spheres, 0.64 (Scott & Kilgour 1969), the value of Maurin et
-# al. (2015) for their 3-D bed (0.51 in their quasi-2-D Frey case).
+# al. (2015) for their 3-D bed (0.51 in their quasi-2-D Frey case): the dense bed's solid fraction.
 PHI_MAX = 0.64
-# R_c of Duran, Andreotti & Claudin's (2012) mixing length: the van Driest-like damping, R_c = 7.
-DURAN_RC = 7.0
 # The hindrance exponent of the drag on a grain among others, (1 - phi)^-3.1: Richardson & Zaki
 # (1954) as used by Maurin et al. (2015) (their n = 3.1).
 HINDRANCE_EXPONENT = 3.1
@@ -59,38 +45,6 @@ GROWTH = 1.05
 PICARD_TOLERANCE = 1e-9  # in u*
 PICARD_MAX_ITERATIONS = 2000
 PICARD_RELAXATION = 0.5
-
-
-def li_sawamoto_mixing_length(y, phi, phi_max=PHI_MAX, kappa=KAPPA):
-    """l(y) = kappa int_{y_0}^y (phi_max - min(phi, phi_max)) / phi_max dy' on the nodes ``y`` (trapezoidal
-    rule, exact for piecewise-linear phi); ``phi`` clamped to phi_max by the caller below the dense bed."""
-    y = np.asarray(y, dtype=float)
-    free = (phi_max - np.minimum(np.asarray(phi, dtype=float), phi_max)) / phi_max
-    return kappa * np.concatenate([[0.0], np.cumsum(0.5 * (free[1:] + free[:-1]) * np.diff(y))])
-
-
-def duran_andreotti_claudin_mixing_length(y, velocity, viscosity, rc=DURAN_RC, kappa=KAPPA):
-    """l(y) from dl/dy = kappa [1 - exp(-sqrt(U l / (R_c nu)))], l(y_0) = 0, on the nodes ``y``.
-
-    l = 0 solves it too (the right side vanishes there); the physical branch grows as
-    l = (kappa a y / 2)^2 with a = sqrt(U / (R_c nu)). It is integrated in s = sqrt(l),
-    ds/dy = kappa [1 - exp(-a s)] / (2 s), whose right side tends to kappa a / 2 at s = 0, with
-    Heun's method."""
-    y = np.asarray(y, dtype=float)
-    a = np.sqrt(np.clip(np.asarray(velocity, dtype=float), 0.0, None) / (rc * viscosity))
-
-    def slope(s, a_here):
-        x = a_here * s
-        return 0.5 * kappa * a_here if x < 1e-8 else kappa * -math.expm1(-x) / (2 * s)
-
-    a = a.tolist()
-    steps = np.diff(y).tolist()
-    s = [0.0]
-    for i, dy in enumerate(steps):
-        k1 = slope(s[i], a[i])
-        k2 = slope(s[i] + dy * k1, a[i + 1])
-        s.append(s[i] + 0.5 * dy * (k1 + k2))
-    return np.square(s)
 
 
 def richardson_zaki_hindrance(phi, exponent=HINDRANCE_EXPONENT):
@@ -145,7 +99,7 @@ def solver_grid(bottom, wall, top, diameter, viscous_length):
 
 def solve_volume_averaged_flow(
     y,
-    closure,
+    mixing_length_law,
     phi_bed,
     phi_moving,
     drag_cell_integral,
@@ -160,14 +114,15 @@ def solve_volume_averaged_flow(
     friction_velocity,
     phi_max=PHI_MAX,
     kappa=KAPPA,
-    rc=DURAN_RC,
     initial_velocity=None,
+    closure_name="fluid",
 ) -> VolumeAveragedFlow:
     """The implicit finite-volume solution on the nodes ``y`` (y[0]: U = 0; y[-1] = h: tau_f = 0).
 
     ``phi_bed``, ``phi_moving``: solid fractions at the nodes; ``drag_cell_integral``: the moving grains'
-    drag integrated over each node's control volume [Pa] (explicit sink). Picard iteration on nu_t (and
-    on the bed drag's |U| and, for Duran et al., on l(U)) with under-relaxation of U."""
+    drag integrated over each node's control volume [Pa] (explicit sink); ``mixing_length_law``: the
+    closure's (flow/fluid_closures/), which returns l at the faces as a function of U. Picard iteration
+    on nu_t (and on the bed drag's |U| and on an l(U)) with under-relaxation of U."""
     y = np.asarray(y, dtype=float)
     n = len(y)
     faces = 0.5 * (y[1:] + y[:-1])
@@ -178,20 +133,9 @@ def solve_volume_averaged_flow(
     gravity = rho * g_slope * widths
     phi = np.clip(np.asarray(phi_bed, float) + np.asarray(phi_moving, float), 0.0, None)
     phi = np.where(y < dense_bed_top, phi_max, np.minimum(phi, phi_max))  # no layer denser than the dense bed
-    if closure == "li_sawamoto":
-        length_nodes = li_sawamoto_mixing_length(y, phi, phi_max, kappa)
-        fixed_length = 0.5 * (length_nodes[1:] + length_nodes[:-1])
-    elif closure == "duran_andreotti_claudin":
-        fixed_length = None
-        start = int(np.searchsorted(y, dense_bed_top))  # l = 0 inside the dense bed, as Li & Sawamoto's
-
-        def duran_length(velocity):
-            nodes = np.zeros(n)
-            nodes[start:] = duran_andreotti_claudin_mixing_length(y[start:], velocity[start:], viscosity, rc, kappa)
-            return 0.5 * (nodes[1:] + nodes[:-1])
-
-    else:
-        raise ValueError(f"fluid_closure must be one of li_sawamoto, duran_andreotti_claudin here, got {closure!r}")
+    face_length = mixing_length_law(
+        y, phi, dense_bed_top=dense_bed_top, viscosity=viscosity, phi_max=phi_max, kappa=kappa
+    )
     source = gravity - np.asarray(drag_cell_integral, float)
     u = np.zeros(n) if initial_velocity is None else np.asarray(initial_velocity, float).copy()
     if initial_velocity is None:
@@ -202,10 +146,7 @@ def solve_volume_averaged_flow(
     iterations = 0
     for iterations in range(1, PICARD_MAX_ITERATIONS + 1):
         gradient = np.diff(u) / gaps
-        if fixed_length is None:
-            length = duran_length(u)
-        else:
-            length = fixed_length
+        length = face_length(u)
         conductance = rho * (viscosity + length**2 * np.abs(gradient)) / gaps  # at the faces
         beta = resting_grain_drag_coefficient(phi_bed, phi, u, diameter, viscosity, drag_coefficient_inf, rho) * widths
         # rows i = 1..n-1: -K_(i-1) U_(i-1) + (K_(i-1) + K_i + beta_i) U_i - K_i U_(i+1) = S_i, K_(n-1) = 0
@@ -226,7 +167,7 @@ def solve_volume_averaged_flow(
         # not silent: the stress balance of an unconverged profile is off, and the run file records
         # both (stress_balance_error; the warning reaches the run's log)
         warnings.warn(
-            f"the {closure if isinstance(closure, str) else 'fluid'} closure's Picard iteration stopped at "
+            f"the {closure_name} closure's Picard iteration stopped at "
             f"{PICARD_MAX_ITERATIONS} iterations with the profile still changing by {change:.2e} u* "
             f"(tolerance {PICARD_TOLERANCE:g} u*)",
             RuntimeWarning,
@@ -234,10 +175,7 @@ def solve_volume_averaged_flow(
         )
     # the stress of the converged solution and the drag above each face, as the scheme balances them
     gradient = np.diff(u) / gaps
-    if fixed_length is None:
-        length = duran_length(u)
-    else:
-        length = fixed_length
+    length = face_length(u)
     fluid_shear = rho * (viscosity + length**2 * np.abs(gradient)) * gradient
     bed_drag = resting_grain_drag_coefficient(phi_bed, phi, u, diameter, viscosity, drag_coefficient_inf, rho)
     bed_cells = bed_drag * u * widths
