@@ -21,7 +21,8 @@ def rng():
 @pytest.fixture(scope="session")
 def tiny_study(tmp_path_factory):
     """The whole study on the tiny configuration (about a minute on 2 cores), run once for every
-    test that reads its outputs: the workflow tests and the smoke tests of the paper's figures."""
+    test that reads its outputs: the smoke tests of the figures (so the fast lane runs it too) and
+    the tests marked ``workflow``."""
     workdir = copy_workflow(tmp_path_factory.mktemp("study"))
     shutil.copy(TINY, workdir / "tiny.yaml")
     snakemake(workdir, "-j2", "--configfile", "tiny.yaml")

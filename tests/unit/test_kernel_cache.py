@@ -1,5 +1,7 @@
 """numba's cache is discarded when any kernel source changes, not only the kernel's own file."""
 
+import pytest
+
 from saltation.jit import CACHE_STAMP_NAME, discard_stale_kernel_cache, kernel_sources_hash
 
 
@@ -60,6 +62,7 @@ print(hashlib.sha256(r.pilot.tracker.hop_records().tobytes() + r.group.tracker.h
 """
 
 
+@pytest.mark.slow  # compiles the whole engine into an empty numba cache
 def test_a_freshly_compiled_engine_and_its_cached_code_give_the_same_hops(tmp_path):
     # arrange: an empty numba cache, so that the first process compiles and the second loads the cache
     import os

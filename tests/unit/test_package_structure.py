@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 PACKAGE = Path(__file__).resolve().parents[2] / "src" / "saltation"
 
 
@@ -162,6 +164,7 @@ print(hits, misses, *sorted(set(missed)))
 """
 
 
+@pytest.mark.slow  # compiles the whole engine into an empty numba cache
 def test_a_second_process_loads_every_kernel_from_the_cache(tmp_path):
     """After ``saltation compile`` a new process runs both stages without compiling anything:
     numba's cache is hit for every kernel, including those that take the namedtuple bundles of

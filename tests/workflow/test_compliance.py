@@ -13,6 +13,8 @@ from support import snakemake
 
 from saltation.output import metadata
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 
 @pytest.fixture(scope="module")
 def netcdf_files(tiny_study, tmp_path_factory):

@@ -26,6 +26,8 @@ from support import REPO, SNAKEMAKE, TINY, copy_workflow, default_sigint, snakem
 from saltation.cli import main as saltation_main
 from saltation.output.checksum import file_sha256, sidecar_path, sums_line
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 TINY_ARGS = ("-j2", "--configfile", "tiny.yaml")
 FAULT_ENOSPC = "SALTATION_FAULT_ENOSPC"
 

@@ -103,6 +103,7 @@ def test_the_extended_variant_types_no_bed_coefficient_and_names_its_fits_file()
     assert sorted(beds) == sorted(fit["bed_model"] for fit in variant["calibration_fits"]["fits"])
 
 
+@pytest.mark.workflow
 def test_the_extended_coefficients_file_is_what_todays_fits_would_write(tmp_path):
     # a fit with the same inputs gives the same coefficients (the determinism test below), so the committed
     # file agrees with a fresh fit exactly when the inputs it records are today's: the workflow says STALE
@@ -153,11 +154,13 @@ def fitted(tiny_study):
     (tiny_study / "fitted_coefficients.json").unlink(missing_ok=True)  # the other tests' study has no such file
 
 
+@pytest.mark.workflow
 def test_nothing_to_redo_after_the_fits(fitted):
     workdir, config = fitted
     assert planned_jobs(workdir, "calibration_fits", "--configfile", config) == {}
 
 
+@pytest.mark.workflow
 def test_the_same_fit_run_twice_writes_the_same_coefficients(fitted):
     workdir, config = fitted
     first = json.loads((workdir / "fitted_coefficients.json").read_text())
@@ -168,6 +171,7 @@ def test_the_same_fit_run_twice_writes_the_same_coefficients(fitted):
     assert first["beds"]["regular"]["inputs"]["seeds"] == [1]  # the seeds of the common random numbers
 
 
+@pytest.mark.workflow
 def test_the_files_coefficients_act_on_the_runs_as_typed_ones_would(fitted):
     # the runs follow the file through their parameters: exactly the jobs that typing the same (e, f) into
     # bed_models.regular plans (that bed's runs and what aggregates them), no fit and nothing else
@@ -185,6 +189,7 @@ def test_the_files_coefficients_act_on_the_runs_as_typed_ones_would(fitted):
     assert not {"calibration_fit", "calibration_coefficients"} & set(from_file)
 
 
+@pytest.mark.workflow
 def test_a_target_file_change_reruns_the_fit_and_the_file_and_nothing_else(fitted):
     workdir, config = fitted
     targets = workdir / TARGETS

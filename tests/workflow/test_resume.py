@@ -10,7 +10,10 @@ import subprocess
 import sys
 import time
 
+import pytest
 from support import REPO, SNAKEMAKE, TINY, copy_workflow, snakemake
+
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
 
 
 def test_a_study_killed_mid_way_resumes_with_a_plain_rerun_and_equals_an_uninterrupted_one(tmp_path, tiny_study):

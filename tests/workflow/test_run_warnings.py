@@ -231,6 +231,7 @@ def study_warnings_outputs(workdir):
     )
 
 
+@pytest.mark.workflow
 def test_the_tiny_study_carries_its_runs_warnings_to_the_claims_report_the_pages_and_the_console(tiny_study):
     out = study_warnings_outputs(tiny_study)
 

@@ -1,11 +1,13 @@
 """The SLURM profile (workflow/profiles/slurm) and what it relies on in the rules, without Slurm:
 the profile parses as Snakemake reads profiles, names only real options, and every rule that runs
-something declares `threads`, `mem_mb` and `runtime` and nothing cluster-specific. The proof
-against a real Slurm is scripts/slurm_proof.sh (docs/cluster.md).
+something declares `threads`, `mem_mb` and `runtime` and nothing cluster-specific; with the SLURM
+executor plugin (the 'cluster' extra, which CI installs: .ci/run), a dry run through the profile plans
+the local run's jobs. The proof against a real Slurm is scripts/slurm_proof.sh (docs/cluster.md).
 """
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import re
@@ -20,6 +22,7 @@ import yaml
 REPO = Path(__file__).resolve().parents[2]
 PROFILE = REPO / "workflow" / "profiles" / "slurm" / "config.yaml"
 TINY = REPO / "tests" / "workflow" / "config" / "tiny.yaml"
+REQUIRE_CLUSTER = "SALTATION_REQUIRE_CLUSTER"
 
 
 def test_profile_is_yaml_for_the_slurm_executor():
@@ -93,6 +96,7 @@ def rules():
     return json.loads(line[len("RULES") :])
 
 
+@pytest.mark.workflow
 def test_every_rule_declares_threads_mem_and_runtime(rules):
     running = [r for r in rules if not r["norun"]]
     assert {"simulate", "compile_engine", "claims"} <= {r["name"] for r in running}
@@ -107,6 +111,7 @@ def test_every_rule_declares_threads_mem_and_runtime(rules):
     assert not {k: v for k, v in missing.items() if v}, f"rules lacking declarations: {missing}"
 
 
+@pytest.mark.workflow
 def test_no_rule_declares_cluster_settings(rules):
     cluster_specific = {
         r["name"]: [
@@ -119,15 +124,25 @@ def test_no_rule_declares_cluster_settings(rules):
     assert not {k: v for k, v in cluster_specific.items() if v}
 
 
+def slurm_plugin():
+    """The SLURM executor plugin, or a skip where it is not installed; where the 'cluster' extra is
+    required (.ci/run installs it and sets SALTATION_REQUIRE_CLUSTER=1) a missing plugin fails instead,
+    so that CI cannot skip the test. (Not CI=1: Hypothesis would switch to its derandomized CI profile.)"""
+    if os.environ.get(REQUIRE_CLUSTER) == "1":
+        return importlib.import_module("snakemake_executor_plugin_slurm")
+    return pytest.importorskip("snakemake_executor_plugin_slurm", reason="the 'cluster' extra is not installed")
+
+
 def _job_stats(text: str) -> dict[str, int]:
     table = text.split("Job stats:", 1)[1].split("Reasons:", 1)[0]
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
 
+@pytest.mark.workflow
 def test_dry_run_through_the_profile_plans_the_same_jobs(tmp_path):
     """With the plugin installed (the 'cluster' extra), a dry run through the profile plans exactly
     the jobs of a local dry run: the profile changes where jobs run, not which."""
-    pytest.importorskip("snakemake_executor_plugin_slurm")
+    slurm_plugin()
     shutil.copy(REPO / "Snakefile", tmp_path)
     shutil.copy(REPO / "config.yaml", tmp_path)
     shutil.copytree(REPO / "workflow", tmp_path / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
@@ -149,3 +164,16 @@ def test_dry_run_through_the_profile_plans_the_same_jobs(tmp_path):
     assert stats["slurm"] == stats["local"]
     tiny = yaml.safe_load(TINY.read_text())
     assert stats["slurm"]["simulate"] >= 3 * len(tiny["sweep"]["shields"]) * tiny["sweep"]["seeds"]
+
+
+def test_without_the_plugin_the_dry_run_test_skips_but_under_ci_fails(monkeypatch):
+    # arrange: the plugin cannot be imported
+    monkeypatch.setitem(sys.modules, "snakemake_executor_plugin_slurm", None)
+    monkeypatch.delenv(REQUIRE_CLUSTER, raising=False)
+    # act and assert: a developer's checkout without the extra skips ...
+    with pytest.raises(pytest.skip.Exception):
+        slurm_plugin()
+    # ... and CI, which installs the extra, fails
+    monkeypatch.setenv(REQUIRE_CLUSTER, "1")
+    with pytest.raises(ImportError):
+        slurm_plugin()

@@ -20,6 +20,8 @@ from support import REPO, SNAKEMAKE, TINY, copy_workflow, default_sigint, snakem
 sys.path.insert(0, str(REPO / "workflow" / "scripts"))
 import stale_lock  # noqa: E402
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 PREEMPTED_STUDY = textwrap.dedent(
     """
     import os, signal, sys, time

@@ -12,6 +12,8 @@ import xarray as xr
 from support import snakemake
 from test_workflow_pipeline import EVERY_CONFIG_CHANGE, planned_jobs, variant
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 
 @pytest.fixture(scope="module")
 def with_sensitivity(tiny_study):

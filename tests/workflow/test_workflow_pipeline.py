@@ -24,6 +24,8 @@ import yaml
 from deposit_checks import check_datacite_fields, check_files
 from support import BEDS, TINY, snakemake
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 FIGURES = [
     "fig04_bed_elevation",
     "fig05_normal_deviation",

@@ -11,6 +11,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+pytestmark = pytest.mark.workflow  # the full suite's lane (pyproject.toml, README "Tests")
+
 REPO = Path(__file__).resolve().parents[2]
 
 
