@@ -1,7 +1,7 @@
 """Compare two studies' results folders value by value: every netCDF file (run files and datasets)
 variable by variable, bit for bit (NaN equal to NaN), and the claims' JSON key by key. What a
 study cannot repeat is left out: wall times, creation times, provenance (source hash, package
-versions, the commit) and file paths.
+versions, the commit, any SHA-256 in an attribute) and file paths.
 
     python scripts/compare_results.py <checkout A>/results <checkout B>/results
 
@@ -20,14 +20,27 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-UNREPEATABLE = ("wall", "date_", "history", "version", "source_hash", "created", "uuid", "commit", "elapsed")
+UNREPEATABLE = (
+    "wall",
+    "seconds",
+    "date_",
+    "history",
+    "version",
+    "source_hash",
+    "created",
+    "uuid",
+    "commit",
+    "describe",
+    "elapsed",
+)
 
 
-SOURCE_HASH = re.compile(r"\(source sha256 [0-9a-f]+\)")  # in the 'source' attribute: any edit changes it
+# the engine's source hash, inside attributes such as 'source' and 'config_slice': any edit changes it
+SOURCE_HASH = re.compile(r"[0-9a-f]{64}")
 
 
 def attribute(attrs: dict, key: str) -> str:
-    return SOURCE_HASH.sub("(source sha256 ...)", repr(attrs.get(key)))
+    return SOURCE_HASH.sub("<sha256>", repr(attrs.get(key)))
 
 
 def unrepeatable(name: str) -> bool:

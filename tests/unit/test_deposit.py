@@ -246,6 +246,7 @@ def test_an_extended_study_names_its_options_beyond_the_paper():
     ("changed", "named"),
     [
         ({"grain_diameter": 0.005}, "physics_grain_diameter"),
+        ({"fluid_density": 1100.0}, "physics_fluid_density"),  # set in the config's mixed_flow section
         ({"model_options": "lift"}, "physics_model_options"),
         ({"bed_restitution_tangential_irregular": 0.9}, "the irregular bed's (e, f)"),
     ],

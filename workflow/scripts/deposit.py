@@ -34,6 +34,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from saltation.output.metadata import FIXED_ATTRIBUTES, project_attributes
+from saltation.parameters import parameter_specs
 
 SCHEMA_VERSION = "http://datacite.org/schema/kernel-4"  # the 4.x namespace; the fields are of 4.5
 RESOURCE_TYPE = "Numerical simulation results: netCDF datasets, figures, claims report"
@@ -116,13 +117,11 @@ FORMATS = {  # media types by file suffix
 SPDX_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9.+-]*")
 BED_NAMES = {"temporarily_set": "temporarily set", "regular": "regular", "irregular": "irregular"}
 PHYSICS = "physics_"  # the prefix of the physics attributes of the netCDF files (studylib.physics_attrs)
-# physics_<name> -> the config section that sets it for the study's runs
-PHYSICS_SECTIONS = {
-    "fluid_density": "mixed_flow",
-    "turbulence": "extensions",
-    "lift_coefficient": "extensions",
-    "wet_restitution_coefficient": "extensions",
-}
+
+
+def config_section(name: str) -> str:
+    """The section of the study's config that sets the engine parameter ``name`` (its declaration)."""
+    return parameter_specs()[name].section
 
 
 class StudyMismatch(ValueError):
@@ -226,11 +225,7 @@ def check_physics(config: Mapping, datasets: list[dict]) -> None:
                         f"{sorted(allowed.get(bed, set()))}"
                     )
                 continue
-            configured = (
-                model_options(config)
-                if name == "model_options"
-                else config[PHYSICS_SECTIONS.get(name, "physics")].get(name)
-            )
+            configured = model_options(config) if name == "model_options" else config[config_section(name)].get(name)
             if configured is None or _text(configured) != _text(value):
                 problems.append(f"{entry['path']}: {key} = {value!r}, the config's {configured!r}")
     if problems:
