@@ -453,8 +453,13 @@ def test_lint_suggests_nothing_but_software_environments(study):
     proc = snakemake(study, "--configfile", "tiny.yaml", "--lint", check=False)
     lints = set(re.findall(r"^\s+\* (.+?):\s*$", proc.stdout + proc.stderr, re.M))
     # The software is this repository's package and its pinned extras (pip install -e '.[workflow]'),
-    # not a per-rule conda environment.
-    assert lints <= {"Specify a conda environment or container for each rule."}, lints
+    # not a per-rule conda environment. The helpers of one rule family stand beside its rules on purpose
+    # (docs/study.md, "How the study is tested"): the lint's advice to collect every function in common.smk is
+    # what made it 670 lines that no rule file could be read without.
+    assert lints <= {
+        "Specify a conda environment or container for each rule.",
+        "Mixed rules and functions in same snakefile.",
+    }, lints
 
 
 def test_engine_kernels_release_the_gil():
